@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(slamsph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SLAMSPH_BUILD_TESTS "Build the test suite" ON)
+option(SLAMSPH_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+# Release: optimise for the build machine's own ISA only when asked (reproducible default).
+option(SLAMSPH_NATIVE "Compile with -march=native" OFF)
+if(SLAMSPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+add_library(slamsph_core STATIC
+  src/slamsph/case/case.cpp
+  src/slamsph/case/case_schema.cpp
+  src/slamsph/scene/scene.cpp
+  src/slamsph/solver/solver.cpp
+  src/slamsph/solver/run.cpp
+  src/slamsph/observe/observers.cpp
+  src/slamsph/io/vtk.cpp
+  src/slamsph/io/csv.cpp
+  src/slamsph/io/summary.cpp
+)
+target_include_directories(slamsph_core PUBLIC src)
+target_link_libraries(slamsph_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
+                      nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(slamsph src/slamsph/app/main.cpp)
+target_link_libraries(slamsph PRIVATE slamsph_core CLI11::CLI11)
+
+if(SLAMSPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SLAMSPH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,113 @@
+// Case: the plain, validated description of one run (SI units, 2D quantities per metre of span).
+// It is the single source of truth for every constant the solver uses.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace slamsph {
+
+/// Raised for any bad input: the message names the file, line, key and what was expected.
+class CaseError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Case {
+  std::string name = "case";
+
+  // [resolution]
+  double dp = 0.01;       // fluid particle spacing [m]
+  double h_over_dp = 1.5; // smoothing length / dp [-]
+
+  // [tank] (inner dimensions; the tank is centred on x = 0, its inner bottom face is y = 0)
+  double tank_width = 0.0;          // [m], derived: max(4 B, 1.0) with a plate
+  double tank_lid_height = 0.5;     // lid height above still water [m]
+  bool tank_lid = true;             // closed box
+  int tank_layers = 3;              // boundary-particle layers
+  double boundary_spacing_ratio = 3; // dp / delta_b
+  double wall_layer_offset = 0.5;   // innermost layer lies this many dp outside the fluid region
+
+  // [water]
+  bool water_enabled = true;
+  double water_depth = 0.6;  // still-water level [m]
+  double water_width = 0.0;  // [m], derived: the tank width; the block starts at the left wall
+
+  // [air]
+  bool air_enabled = true;
+  double air_clearance = 1.0; // air lattice points closer than this many dp to a solid are removed
+
+  // [plate]
+  bool plate_enabled = true;
+  double plate_width = 0.45;        // B [m]
+  double plate_thickness = 0.0176;  // t [m]
+  double plate_mass = 62.5;         // M [kg/m]
+  double plate_drop_height = 0.1;   // plate bottom above still water at release [m]
+  std::string plate_motion = "vertical"; // vertical | fixed
+
+  // [physics]
+  double gravity = 9.81;
+  double water_density = 1000.0;
+  double air_density = 1.29;
+  double water_gamma = 7.0;
+  double air_gamma = 1.4;
+  double water_sound_speed = 0.0;        // c_W [m/s], derived: 10 x free-fall speed
+  std::string sound_speed_rule = "ln";   // c_f = 1 + 2 log(rho_W / rho_A): ln | log10
+  double air_sound_speed_factor = 0.0;   // c_f [-], derived from the rule
+  double alpha = 0.5;                    // artificial-viscosity coefficient
+  double epsilon = 0.08;                 // interface-term coefficient
+  std::string viscosity = "all";         // all | approaching
+  double boundary_coefficient = 0.02;    // B_ak = coefficient c_a^2 / (m_a + m_k)
+  double r_min_over_h = 1e-3;            // guard on the 1/r of the boundary force
+
+  // [time]
+  double settle_time = 0.2;    // plate held, fluid relaxes; t runs from -settle_time to 0
+  double damping_time = 0.1;   // velocity damping during the first part of settling [s]
+  double damping_rate = 50.0;  // [1/s]
+  double end_time = 0.25;      // simulated time after release [s]
+  double cfl = 0.5;            // dt = cfl min(h / c)
+  double acceleration_factor = 0.25; // dt <= factor sqrt(h / max|a|)
+
+  // [output]
+  double output_interval = 2e-4;   // timeseries row interval [s]
+  double snapshot_interval = 0.01; // VTK frame interval [s]; 0 disables frames
+  std::string output_directory;    // default runs/<name>
+
+  // [probes]
+  std::vector<double> probe_positions{0.0, 0.05, 0.15, 0.20}; // distance from plate centre [m]
+  double probe_half_width = 0.00275;                          // [m]
+
+  // Where each key came from ("file.toml:12" or "--set"); used in error messages.
+  std::map<std::string, std::string> key_origin;
+  std::set<std::string> explicit_keys;
+  std::filesystem::path source_file;
+
+  // --- derived quantities (functions of the keys above) ---
+  double smoothing_length() const { return h_over_dp * dp; }
+  double boundary_spacing() const { return dp / boundary_spacing_ratio; }
+  double air_sound_speed() const { return air_sound_speed_factor * water_sound_speed; }
+  double tank_height() const { return water_depth + tank_lid_height; }
+};
+
+/// Loads a TOML case file and applies the overrides ("dotted.key=value"), then resolves derived
+/// values and validates. Throws CaseError with file/line/key context.
+Case load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+/// Same, from TOML text (used by tests and by the fuzz target).
+Case load_case_from_string(const std::string& toml_text, const std::string& source_name,
+                           const std::vector<std::string>& overrides = {});
+
+/// Fills derived keys that were not given explicitly, then checks ranges and consistency.
+void resolve_and_validate(Case& c);
+
+/// The fully resolved case as TOML text (every key, with its value), to rerun it exactly.
+std::string resolved_case_toml(const Case& c);
+
+/// Markdown documentation of every key (name, unit, default, meaning).
+std::string case_keys_markdown();
+
+} // namespace slamsph

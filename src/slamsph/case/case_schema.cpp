@@ -1,0 +1,136 @@
+#include "slamsph/case/case_schema.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace slamsph {
+
+namespace {
+
+const std::vector<KeySpec>& schema_table() {
+  static const std::vector<KeySpec> table = {
+      {"case.name", &Case::name, "-", "Run name; the default output folder is runs/<name>.", nullptr},
+      {"resolution.dp", &Case::dp, "m", "Fluid particle spacing dp.", nullptr},
+      {"resolution.h_over_dp", &Case::h_over_dp, "-", "Smoothing length h / dp (method.md A2).",
+       nullptr},
+      {"tank.width", &Case::tank_width, "m", "Inner width of the tank, centred on x = 0.",
+       "max(4 plate.width, 1.0) with a plate, otherwise required"},
+      {"tank.lid_height", &Case::tank_lid_height, "m",
+       "Height of the lid (tank top) above still water; inner height = water.depth + this.",
+       nullptr},
+      {"tank.lid", &Case::tank_lid, "-", "Close the tank with a lid of boundary particles.", nullptr},
+      {"tank.layers", &Case::tank_layers, "-", "Number of boundary-particle layers in the walls.",
+       nullptr},
+      {"tank.boundary_spacing_ratio", &Case::boundary_spacing_ratio, "-",
+       "dp / boundary spacing (the paper: 3, i.e. delta_b = dp/3); used for tank and plate.",
+       nullptr},
+      {"tank.wall_layer_offset", &Case::wall_layer_offset, "dp",
+       "Distance of the innermost wall layer outside the fluid region, in dp (first fluid row sits "
+       "0.5 dp inside the region, so about 1 dp from the layer; method.md A12).",
+       nullptr},
+      {"water.enabled", &Case::water_enabled, "-", "Fill the water block.", nullptr},
+      {"water.depth", &Case::water_depth, "m", "Still-water depth (block height) from the tank bottom.",
+       nullptr},
+      {"water.width", &Case::water_width, "m", "Width of the water block, from the left wall.",
+       "tank.width"},
+      {"air.enabled", &Case::air_enabled, "-",
+       "Fill the rest of the tank with air (the with/without-air switch).", nullptr},
+      {"air.clearance", &Case::air_clearance, "dp",
+       "Air lattice points closer than this to any solid particle are left out (method.md §1.11, "
+       "§5.2).",
+       nullptr},
+      {"plate.enabled", &Case::plate_enabled, "-", "Include the falling plate.", nullptr},
+      {"plate.width", &Case::plate_width, "m", "Plate width B.", nullptr},
+      {"plate.thickness", &Case::plate_thickness, "m",
+       "Plate thickness t; the plate is a filled rectangle of boundary particles (method.md A8).",
+       nullptr},
+      {"plate.mass", &Case::plate_mass, "kg/m", "Plate mass M per metre of span.", nullptr},
+      {"plate.drop_height", &Case::plate_drop_height, "m",
+       "Height of the plate bottom above still water at release.", nullptr},
+      {"plate.motion", &Case::plate_motion, "-",
+       "vertical: translates vertically under fluid force and gravity (method.md A18); fixed: held.",
+       nullptr, {"vertical", "fixed"}},
+      {"physics.gravity", &Case::gravity, "m/s^2", "Gravitational acceleration (acts along -y).",
+       nullptr},
+      {"physics.water_density", &Case::water_density, "kg/m^3", "Rest density of water.", nullptr},
+      {"physics.air_density", &Case::air_density, "kg/m^3", "Rest density of air.", nullptr},
+      {"physics.water_gamma", &Case::water_gamma, "-", "Tait exponent of water.", nullptr},
+      {"physics.air_gamma", &Case::air_gamma, "-", "Tait exponent of air.", nullptr},
+      {"physics.water_sound_speed", &Case::water_sound_speed, "m/s", "Numerical sound speed c_W.",
+       "10 sqrt(2 g plate.drop_height) with a plate, else 10 sqrt(2 g water.depth)"},
+      {"physics.sound_speed_rule", &Case::sound_speed_rule, "-",
+       "Logarithm in c_f = 1 + 2 log(rho_W/rho_A) (method.md A3).", nullptr, {"ln", "log10"}},
+      {"physics.air_sound_speed_factor", &Case::air_sound_speed_factor, "-", "c_f = c_A / c_W.",
+       "from physics.sound_speed_rule"},
+      {"physics.alpha", &Case::alpha, "-", "Artificial-viscosity coefficient alpha.", nullptr},
+      {"physics.epsilon", &Case::epsilon, "-", "Interface-term coefficient epsilon (MR2012).",
+       nullptr},
+      {"physics.viscosity", &Case::viscosity, "-",
+       "all: viscosity on every pair; approaching: only where v_ab . x_ab < 0 (method.md A5).",
+       nullptr, {"all", "approaching"}},
+      {"physics.boundary_coefficient", &Case::boundary_coefficient, "-",
+       "Boundary-force strength: B_ak = coefficient c_a^2 / (m_a + m_k) (paper eq. 9).", nullptr},
+      {"physics.r_min_over_h", &Case::r_min_over_h, "-",
+       "Smallest distance (in h) used in the 1/r of fluid-solid terms.", nullptr},
+      {"time.settle", &Case::settle_time, "s",
+       "Settling stage before release, plate held; times run from -settle to 0.", nullptr},
+      {"time.damping_time", &Case::damping_time, "s",
+       "Velocities are damped during the first this-many seconds of settling.", nullptr},
+      {"time.damping_rate", &Case::damping_rate, "1/s",
+       "Damping rate: v <- v exp(-rate dt) each step while damping.", nullptr},
+      {"time.end", &Case::end_time, "s", "Simulated time after release.", nullptr},
+      {"time.cfl", &Case::cfl, "-", "dt = cfl min(h / c_phase) (method.md §1.9).", nullptr},
+      {"time.acceleration_factor", &Case::acceleration_factor, "-",
+       "dt <= factor sqrt(h / max|a|); 0 disables the limit.", nullptr},
+      {"output.interval", &Case::output_interval, "s", "Interval between timeseries.csv rows.",
+       nullptr},
+      {"output.snapshot_interval", &Case::snapshot_interval, "s",
+       "Interval between VTK particle frames; 0 writes none.", nullptr},
+      {"output.directory", &Case::output_directory, "-", "Run folder.", "runs/<case.name>"},
+      {"probes.positions", &Case::probe_positions, "m",
+       "Probe distances from the plate centre (strip-force pressure, method.md §1.10).", nullptr},
+      {"probes.half_width", &Case::probe_half_width, "m",
+       "Half-width of each probe window (plate columns with |x - x_p| <= this).", nullptr},
+  };
+  return table;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+} // namespace
+
+std::span<const KeySpec> case_schema() { return schema_table(); }
+
+const KeySpec* find_key(const std::string& dotted_name) {
+  for (const auto& spec : schema_table())
+    if (dotted_name == spec.name) return &spec;
+  return nullptr;
+}
+
+std::string nearest_key(const std::string& dotted_name) {
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto& spec : schema_table()) {
+    const std::size_t d = edit_distance(dotted_name, spec.name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = spec.name;
+    }
+  }
+  return best;
+}
+
+} // namespace slamsph

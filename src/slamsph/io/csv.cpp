@@ -1,0 +1,51 @@
+#include "slamsph/io/csv.hpp"
+#include "slamsph/io/files.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace slamsph {
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", temporary.string()));
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("error while writing {}", temporary.string()));
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path,
+                                   const std::vector<std::string>& columns)
+    : columns_(columns.size()) {
+  file_ = std::fopen(path.string().c_str(), "w");
+  if (!file_) throw std::runtime_error(fmt::format("cannot create {}", path.string()));
+  std::string header;
+  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  header += "\n";
+  std::fputs(header.c_str(), file_);
+  std::fflush(file_);
+}
+
+TimeseriesWriter::~TimeseriesWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void TimeseriesWriter::write_row(const std::vector<double>& values) {
+  if (values.size() != columns_)
+    throw std::logic_error(fmt::format("timeseries row has {} values for {} columns", values.size(),
+                                       columns_));
+  std::string row;
+  for (std::size_t i = 0; i < values.size(); ++i) row += fmt::format("{}{:.10g}", i ? "," : "", values[i]);
+  row += "\n";
+  // One fputs + fflush per row: the file only ever ends in complete rows or one partial row.
+  std::fputs(row.c_str(), file_);
+  std::fflush(file_);
+}
+
+} // namespace slamsph

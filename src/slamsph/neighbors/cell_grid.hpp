@@ -1,0 +1,111 @@
+// CellGrid<Dim>: uniform cells of edge >= 2h over a fixed domain; a stable counting sort orders
+// particles by cell (x fastest), so that the 3 cells of each stencil row form one contiguous range.
+#pragma once
+
+#include "slamsph/core/vec.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace slamsph {
+
+template <int Dim>
+class CellGrid {
+public:
+  CellGrid() = default;
+  CellGrid(const Vec<Dim>& lower, const Vec<Dim>& upper, double min_cell_size) : lower_(lower) {
+    cell_count_total_ = 1;
+    for (int d = 0; d < Dim; ++d) {
+      const double extent = upper[d] - lower[d];
+      counts_[d] = std::max(1, static_cast<int>(std::floor(extent / min_cell_size)));
+      cell_size_[d] = extent / counts_[d];
+      cell_count_total_ *= static_cast<std::size_t>(counts_[d]);
+    }
+    cell_start_.assign(cell_count_total_ + 1, 0);
+  }
+
+  const Vec<Dim>& lower() const { return lower_; }
+  Vec<Dim> upper() const {
+    Vec<Dim> u = lower_;
+    for (int d = 0; d < Dim; ++d) u[d] += counts_[d] * cell_size_[d];
+    return u;
+  }
+  bool contains(const Vec<Dim>& x) const {
+    for (int d = 0; d < Dim; ++d) {
+      const double s = (x[d] - lower_[d]) / cell_size_[d];
+      if (!(s >= 0.0 && s < counts_[d])) return false; // also false for NaN
+    }
+    return true;
+  }
+
+  std::array<int, Dim> cell_coordinates(const Vec<Dim>& x) const {
+    std::array<int, Dim> cell{};
+    for (int d = 0; d < Dim; ++d) {
+      const int i = static_cast<int>(std::floor((x[d] - lower_[d]) / cell_size_[d]));
+      cell[d] = std::clamp(i, 0, counts_[d] - 1);
+    }
+    return cell;
+  }
+  std::size_t linear_index(const std::array<int, Dim>& cell) const {
+    std::size_t index = 0;
+    for (int d = Dim - 1; d >= 0; --d) index = index * counts_[d] + static_cast<std::size_t>(cell[d]);
+    return index;
+  }
+
+  /// Stable counting sort by cell: order[new] = old. Afterwards, once the caller has reordered its
+  /// arrays with `order`, cell c holds the particles [cell_start[c], cell_start[c+1]).
+  void sort(const std::vector<Vec<Dim>>& positions, std::vector<std::uint32_t>& order) {
+    const std::size_t n = positions.size();
+    cell_of_particle_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      cell_of_particle_[i] = static_cast<std::uint32_t>(linear_index(cell_coordinates(positions[i])));
+    std::fill(cell_start_.begin(), cell_start_.end(), 0u);
+    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_particle_[i] + 1];
+    for (std::size_t c = 0; c < cell_count_total_; ++c) cell_start_[c + 1] += cell_start_[c];
+    cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) order[cursor_[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  /// Calls visit(begin, end) for each contiguous range of particles in the 3^Dim cells around x.
+  template <class Visit>
+  void for_each_neighbour_range(const Vec<Dim>& x, Visit&& visit) const {
+    const std::array<int, Dim> centre = cell_coordinates(x);
+    const int x_low = std::max(centre[0] - 1, 0);
+    const int x_high = std::min(centre[0] + 1, counts_[0] - 1);
+    constexpr int rows = Dim == 2 ? 3 : 9;
+    for (int row = 0; row < rows; ++row) {
+      std::array<int, Dim> cell = centre;
+      int offset = row;
+      bool inside = true;
+      for (int d = 1; d < Dim; ++d) {
+        cell[d] = centre[d] + offset % 3 - 1;
+        offset /= 3;
+        if (cell[d] < 0 || cell[d] >= counts_[d]) inside = false;
+      }
+      if (!inside) continue;
+      cell[0] = x_low;
+      const std::size_t first = linear_index(cell);
+      const std::size_t last = first + static_cast<std::size_t>(x_high - x_low);
+      visit(cell_start_[first], cell_start_[last + 1]);
+    }
+  }
+
+  std::size_t cell_count() const { return cell_count_total_; }
+  const std::array<int, Dim>& counts() const { return counts_; }
+
+private:
+  Vec<Dim> lower_{};
+  std::array<double, Dim> cell_size_{};
+  std::array<int, Dim> counts_{};
+  std::size_t cell_count_total_ = 0;
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<std::uint32_t> cell_of_particle_;
+  std::vector<std::uint32_t> cursor_;
+};
+
+} // namespace slamsph

@@ -1,0 +1,68 @@
+// Observers: read-only measurements of the solver state (method.md §1.10). They never change it.
+#pragma once
+
+#include "slamsph/case/case.hpp"
+#include "slamsph/scene/scene.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace slamsph {
+
+/// Strip-force pressure probes on a body (method.md §1.10, A13): p = sum F_k,y / (n_col dx_col)
+/// over the body particles whose column lies within +-half_width of the probe.
+struct PlateProbes {
+  int body = 0;
+  std::vector<double> positions;     // distance from body centre [m]
+  double half_width = 0.0;
+  double bottom_band = 0.0;          // "bottom only": particles within this height of the bottom
+  std::vector<double> window_widths; // n_columns x column spacing, per probe [m]
+  std::vector<int> window_columns;
+};
+
+PlateProbes make_plate_probes(const Case& c, const Scene<2>& scene, int body);
+
+struct ProbeReading {
+  std::vector<double> pressure;        // all particles of the window's columns [Pa]
+  std::vector<double> pressure_bottom; // only particles within the bottom band [Pa]
+};
+ProbeReading read_plate_probes(const PlateProbes& probes, const Scene<2>& scene);
+
+struct FluidReading {
+  double kinetic_water = 0.0; // [J/m]
+  double kinetic_air = 0.0;   // [J/m]
+  double kinetic_bodies = 0.0;
+  double max_water_speed = 0.0;
+  double max_air_speed = 0.0;
+  Vec2 max_air_speed_location{};
+  double mean_air_gauge_pressure = 0.0; // [Pa], of P(rho) at the current density
+  std::size_t penetrations = 0; // fluid particles past the tank's inner layer or inside a body
+};
+FluidReading read_fluid(const Scene<2>& scene);
+
+/// Peak and event tracking over the run, fed once per step after release.
+class EventTracker {
+public:
+  struct Peak {
+    double value = 0.0;
+    double time = 0.0;
+    bool seen = false;
+    void offer(double v, double t) {
+      if (!seen || v > value) value = v, time = t, seen = true;
+    }
+  };
+
+  void observe_body(double time, double gap, double velocity, double acceleration);
+  void observe_probes(double time, const ProbeReading& reading);
+  void observe_fluid(double time, const FluidReading& reading);
+
+  Peak touchdown_speed; // max downward plate speed (-V_y)
+  double touchdown_gap = 0.0;
+  Peak peak_acceleration; // max dV_y/dt (+ up)
+  std::vector<Peak> peak_pressure;
+  std::vector<Peak> peak_pressure_bottom;
+  Peak max_air_speed;
+  std::size_t max_penetrations = 0;
+};
+
+} // namespace slamsph

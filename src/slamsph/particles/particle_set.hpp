@@ -1,0 +1,126 @@
+// Structure-of-arrays particle storage for fluids and solids, reordered by cell each step.
+#pragma once
+
+#include "slamsph/core/vec.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace slamsph {
+
+enum class Phase : std::uint8_t { water = 0, air = 1 };
+inline constexpr int phase_count = 2;
+
+/// Fluid particles. Between steps `position`, `velocity`, `density` hold the state at step n,
+/// `acceleration` and `density_rate` the mid-step rates F^{n-1/2}, D^{n-1/2} of the last step.
+template <int Dim>
+struct FluidParticles {
+  std::vector<Vec<Dim>> position;
+  std::vector<Vec<Dim>> velocity;
+  std::vector<Vec<Dim>> velocity_predicted; // v* = v^n + dt/2 F^{n-1/2}, for velocity terms
+  std::vector<Vec<Dim>> acceleration;
+  std::vector<double> density;
+  std::vector<double> density_mid;          // rho^{n+1/2}
+  std::vector<double> density_rate;
+  std::vector<double> pressure;             // P(rho^{n+1/2}) of the last force evaluation
+  std::vector<Phase> phase;
+  std::vector<std::uint32_t> id;            // stable identity across reorderings
+
+  std::size_t size() const { return position.size(); }
+
+  void add(const Vec<Dim>& x, Phase p, double rho) {
+    position.push_back(x);
+    velocity.push_back({});
+    velocity_predicted.push_back({});
+    acceleration.push_back({});
+    density.push_back(rho);
+    density_mid.push_back(rho);
+    density_rate.push_back(0.0);
+    pressure.push_back(0.0);
+    phase.push_back(p);
+    id.push_back(static_cast<std::uint32_t>(id.size()));
+  }
+
+  /// Applies new[i] = old[order[i]] to every field.
+  void reorder(const std::vector<std::uint32_t>& order, std::vector<Vec<Dim>>& vec_scratch,
+               std::vector<double>& scalar_scratch);
+};
+
+inline constexpr std::int32_t tank_body = -1;
+
+/// Boundary-force particles: the tank (body = -1) and rigid bodies (body >= 0).
+template <int Dim>
+struct SolidParticles {
+  std::vector<Vec<Dim>> position;
+  std::vector<Vec<Dim>> velocity;
+  std::vector<Vec<Dim>> body_offset; // position relative to the body's reference point
+  std::vector<Vec<Dim>> force;       // reaction from the fluid, F_k [N/m]
+  std::vector<double> mass;
+  std::vector<double> density;
+  std::vector<std::int32_t> body;
+  std::vector<std::uint32_t> id;
+
+  std::size_t size() const { return position.size(); }
+
+  void add(const Vec<Dim>& x, double m, double rho, std::int32_t body_index,
+           const Vec<Dim>& offset) {
+    position.push_back(x);
+    velocity.push_back({});
+    body_offset.push_back(offset);
+    force.push_back({});
+    mass.push_back(m);
+    density.push_back(rho);
+    body.push_back(body_index);
+    id.push_back(static_cast<std::uint32_t>(id.size()));
+  }
+
+  void reorder(const std::vector<std::uint32_t>& order, std::vector<Vec<Dim>>& vec_scratch,
+               std::vector<double>& scalar_scratch);
+};
+
+namespace detail {
+template <class T>
+void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order,
+             std::vector<T>& scratch) {
+  scratch.resize(field.size());
+  const std::size_t n = field.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = field[order[i]];
+  field.swap(scratch);
+}
+template <class T>
+void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
+  std::vector<T> scratch;
+  permute(field, order, scratch);
+}
+} // namespace detail
+
+template <int Dim>
+void FluidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
+                                  std::vector<Vec<Dim>>& vs, std::vector<double>& ss) {
+  detail::permute(position, order, vs);
+  detail::permute(velocity, order, vs);
+  detail::permute(velocity_predicted, order, vs);
+  detail::permute(acceleration, order, vs);
+  detail::permute(density, order, ss);
+  detail::permute(density_mid, order, ss);
+  detail::permute(density_rate, order, ss);
+  detail::permute(pressure, order, ss);
+  detail::permute(phase, order);
+  detail::permute(id, order);
+}
+
+template <int Dim>
+void SolidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
+                                  std::vector<Vec<Dim>>& vs, std::vector<double>& ss) {
+  detail::permute(position, order, vs);
+  detail::permute(velocity, order, vs);
+  detail::permute(body_offset, order, vs);
+  detail::permute(force, order, vs);
+  detail::permute(mass, order, ss);
+  detail::permute(density, order, ss);
+  detail::permute(body, order);
+  detail::permute(id, order);
+}
+
+} // namespace slamsph

@@ -1,0 +1,40 @@
+// Tait equation of state per phase (method.md §1.3, paper eq. 5); no background pressure.
+#pragma once
+
+#include <cmath>
+
+namespace slamsph {
+
+struct PhaseConstants {
+  double rest_density;          // rho_0 [kg/m^3]
+  double sound_speed;           // c [m/s]
+  double polytropic_exponent;   // gamma [-]
+  double kinematic_viscosity;   // nu = alpha h c / 8 [m^2/s] (method.md §1.4, A6)
+  double particle_mass;         // rho_0 dp^Dim [kg/m in 2D]
+
+  /// B = rho_0 c^2 / gamma [Pa]
+  double stiffness() const { return rest_density * sound_speed * sound_speed / polytropic_exponent; }
+};
+
+// Tait: P = rho_0 c^2 / gamma [ (rho / rho_0)^gamma - 1 ]
+inline double tait_pressure(const PhaseConstants& phase, double density) {
+  return phase.stiffness() *
+         (std::pow(density / phase.rest_density, phase.polytropic_exponent) - 1.0);
+}
+
+// Inverse Tait: rho = rho_0 (1 + P / B)^(1/gamma)
+inline double tait_density(const PhaseConstants& phase, double pressure) {
+  return phase.rest_density *
+         std::pow(1.0 + pressure / phase.stiffness(), 1.0 / phase.polytropic_exponent);
+}
+
+// Specific internal energy relative to rho_0 (method.md §1.10):
+// u = B/rho_0 [ (rho/rho_0)^(gamma-1)/(gamma-1) + rho_0/rho - gamma/(gamma-1) ]
+inline double tait_internal_energy(const PhaseConstants& phase, double density) {
+  const double g = phase.polytropic_exponent;
+  const double ratio = density / phase.rest_density;
+  return phase.stiffness() / phase.rest_density *
+         (std::pow(ratio, g - 1.0) / (g - 1.0) + 1.0 / ratio - g / (g - 1.0));
+}
+
+} // namespace slamsph

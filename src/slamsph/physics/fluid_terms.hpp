@@ -1,0 +1,48 @@
+// Fluid-fluid pair terms of the multi-fluid WCSPH method (method.md §1.2, §1.4).
+// Each function is one equation of the spec; the pair loop in solver/ sums them.
+#pragma once
+
+#include <cmath>
+
+namespace slamsph {
+
+// Continuity, volume form (paper eq. 1, MR2012): d rho_a/dt += rho_a (m_b/rho_b) v_ab . grad_a W_ab
+inline double continuity_term(double density_a, double volume_b, double v_ab_dot_grad_w) {
+  return density_a * volume_b * v_ab_dot_grad_w;
+}
+
+// Pressure term (paper eq. 3): (P_a + P_b) / (rho_a rho_b)
+inline double pressure_term(double pressure_a, double pressure_b, double density_a,
+                            double density_b) {
+  return (pressure_a + pressure_b) / (density_a * density_b);
+}
+
+// Interface term (MR2012, paper eq. 4): R_ab = eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)| |pressure term|
+// (zero for like phases, where rest densities are equal).
+inline double interface_term(double epsilon, double rest_density_a, double rest_density_b,
+                             double pressure_term_ab) {
+  return epsilon * std::abs((rest_density_a - rest_density_b) / (rest_density_a + rest_density_b)) *
+         std::abs(pressure_term_ab);
+}
+
+// [nu/rho] for like phases (paper eqs. 6-7): nu_bar / rho_bar, nu_bar = alpha h v_sig / 8,
+// v_sig = (c_a + c_b)/2, i.e. nu_bar = (nu_a + nu_b)/2 with nu_i = alpha h c_i / 8.
+inline double like_phase_viscosity_ratio(double nu_a, double nu_b, double density_a,
+                                         double density_b) {
+  return (0.5 * (nu_a + nu_b)) / (0.5 * (density_a + density_b));
+}
+
+// [nu/rho] for unlike phases (paper eq. 8, Cleary-Monaghan harmonic form, method.md A6):
+// 2 nu_a nu_b / (nu_a rho_a + nu_b rho_b)
+inline double unlike_phase_viscosity_ratio(double nu_a, double nu_b, double density_a,
+                                           double density_b) {
+  return 2.0 * nu_a * nu_b / (nu_a * density_a + nu_b * density_b);
+}
+
+// Viscosity (paper eq. 6): Pi_ab = -8 [nu/rho]_ab (v_ab . x_ab) / (r h)
+inline double viscosity_term(double viscosity_ratio, double v_ab_dot_x_ab, double r,
+                             double smoothing_length) {
+  return -8.0 * viscosity_ratio * v_ab_dot_x_ab / (r * smoothing_length);
+}
+
+} // namespace slamsph

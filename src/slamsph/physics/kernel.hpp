@@ -1,0 +1,55 @@
+// Smoothing kernels (method.md §1.1): Wendland C2 with support 2h for every SPH sum, and the
+// dimensionless 1D-shaped function W_hat(q) of the paper's eq. (2) for the boundary force.
+#pragma once
+
+#include "slamsph/core/constants.hpp"
+#include "slamsph/core/vec.hpp"
+
+namespace slamsph {
+
+/// Wendland C2 kernel in Dim dimensions, support radius 2h.
+template <int Dim>
+struct WendlandC2 {
+  static_assert(Dim == 2 || Dim == 3, "Wendland C2 is defined here for 2D and 3D");
+
+  double smoothing_length;
+  double normalisation; // alpha_d / h^Dim
+
+  explicit WendlandC2(double h) : smoothing_length(h), normalisation(alpha(h)) {}
+
+  static constexpr double alpha(double h) {
+    if constexpr (Dim == 2) return 7.0 / (4.0 * pi * h * h);
+    else return 21.0 / (16.0 * pi * h * h * h);
+  }
+
+  double support_radius() const { return 2.0 * smoothing_length; }
+
+  // W(r,h) = alpha_d (1 - q/2)^4 (1 + 2q), 0 <= q <= 2
+  double value(double r) const {
+    const double q = r / smoothing_length;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    const double s2 = s * s;
+    return normalisation * s2 * s2 * (1.0 + 2.0 * q);
+  }
+
+  /// Scalar F(r) with grad_a W_ab = F(r) * x_ab:  F = -5 alpha_d / h^2 (1 - q/2)^3.
+  /// (The factor q of dW/dq cancels against 1/r, so F is regular at r = 0.)
+  double gradient_factor(double r) const {
+    const double q = r / smoothing_length;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    return -5.0 * normalisation / (smoothing_length * smoothing_length) * s * s * s;
+  }
+
+  Vec<Dim> gradient(const Vec<Dim>& x_ab, double r) const { return gradient_factor(r) * x_ab; }
+};
+
+// Boundary-force function (paper eq. 2): W_hat(q) = (1 - q/2)^3 (1 + 3q/2), 0 <= q <= 2
+inline double boundary_force_shape(double q) {
+  if (q >= 2.0) return 0.0;
+  const double s = 1.0 - 0.5 * q;
+  return s * s * s * (1.0 + 1.5 * q);
+}
+
+} // namespace slamsph

@@ -1,0 +1,187 @@
+#include "slamsph/scene/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slamsph {
+
+template <int Dim>
+std::size_t Scene<Dim>::count(Phase p) const {
+  return static_cast<std::size_t>(std::count(fluid.phase.begin(), fluid.phase.end(), p));
+}
+
+template <int Dim>
+std::size_t Scene<Dim>::count_solids(bool bodies_only) const {
+  if (!bodies_only) return solids.size();
+  return static_cast<std::size_t>(
+      std::count_if(solids.body.begin(), solids.body.end(), [](auto b) { return b >= 0; }));
+}
+
+template <int Dim>
+std::array<PhaseConstants, phase_count> phase_constants(const Case& c) {
+  const double h = c.smoothing_length();
+  const double volume = std::pow(c.dp, Dim);
+  auto make = [&](double rho0, double sound_speed, double gamma) {
+    return PhaseConstants{rho0, sound_speed, gamma, c.alpha * h * sound_speed / 8.0, rho0 * volume};
+  };
+  std::array<PhaseConstants, phase_count> phases{};
+  phases[static_cast<int>(Phase::water)] = make(c.water_density, c.water_sound_speed, c.water_gamma);
+  phases[static_cast<int>(Phase::air)] = make(c.air_density, c.air_sound_speed(), c.air_gamma);
+  return phases;
+}
+
+template struct Scene<2>;
+template struct Scene<3>;
+template std::array<PhaseConstants, phase_count> phase_constants<2>(const Case&);
+template std::array<PhaseConstants, phase_count> phase_constants<3>(const Case&);
+
+namespace {
+
+/// Points from a to b inclusive with spacing as close to `spacing` as fits exactly.
+std::vector<double> spaced_points(double a, double b, double spacing) {
+  const int segments = std::max(1, static_cast<int>(std::lround((b - a) / spacing)));
+  std::vector<double> points(static_cast<std::size_t>(segments) + 1);
+  for (int i = 0; i <= segments; ++i) points[static_cast<std::size_t>(i)] = a + (b - a) * i / segments;
+  return points;
+}
+
+void build_tank(const Case& c, Scene<2>& scene) {
+  const double offset = c.wall_layer_offset * c.dp;
+  const double spacing = c.boundary_spacing();
+  const double mass = c.water_density * spacing * spacing; // tank: rho_k = rho_W (method.md §1.5)
+  const double x_left = -0.5 * c.tank_width - offset;
+  const double x_right = 0.5 * c.tank_width + offset;
+  const double y_bottom = -offset;
+  const double y_top = c.tank_height() + offset;
+  auto add = [&](double x, double y) { scene.solids.add({x, y}, mass, c.water_density, tank_body, {}); };
+
+  const std::vector<double> xs = spaced_points(x_left, x_right, spacing);
+  const std::vector<double> ys = spaced_points(y_bottom, y_top, spacing);
+  for (int layer = 0; layer < c.tank_layers; ++layer) {
+    const double depth = layer * spacing;
+    for (double x : xs) add(x, y_bottom - depth); // bottom, corner to corner
+    if (c.tank_lid)
+      for (double x : xs) add(x, y_top + depth);
+    for (std::size_t j = 1; j + 1 < ys.size(); ++j) { // side walls between bottom and lid layers
+      add(x_left - depth, ys[j]);
+      add(x_right + depth, ys[j]);
+    }
+    if (!c.tank_lid) { // open top: side walls up to the rim
+      add(x_left - depth, y_top);
+      add(x_right + depth, y_top);
+    }
+  }
+  // Corners as full blocks: fill the squares outside both the bottom (lid) rows and side columns.
+  for (int i = 1; i < c.tank_layers; ++i)
+    for (int j = 0; j < c.tank_layers; ++j) {
+      add(x_left - i * spacing, y_bottom - j * spacing);
+      add(x_right + i * spacing, y_bottom - j * spacing);
+      if (c.tank_lid) {
+        add(x_left - i * spacing, y_top + j * spacing);
+        add(x_right + i * spacing, y_top + j * spacing);
+      }
+    }
+
+  scene.tank.present = true;
+  scene.tank.lid = c.tank_lid;
+  scene.tank.inner_layer_lower = {x_left, y_bottom};
+  scene.tank.inner_layer_upper = {x_right, y_top};
+
+  const double thickness = offset + (c.tank_layers - 1) * spacing;
+  const double margin = 2.0 * c.smoothing_length();
+  const double headroom = c.tank_lid ? 0.0 : 0.5 * c.tank_height();
+  scene.domain_lower = {x_left - thickness - margin, y_bottom - thickness - margin};
+  scene.domain_upper = {x_right + thickness + margin, y_top + thickness + margin + headroom};
+}
+
+void build_plate(const Case& c, Scene<2>& scene) {
+  const double spacing = c.boundary_spacing();
+  // Odd column count so that one column sits at x = 0 (method.md §1.5).
+  const double ratio = c.plate_width / spacing;
+  int segments = static_cast<int>(std::lround(ratio));
+  if (segments % 2 != 0) segments += (ratio > segments) ? 1 : -1;
+  segments = std::max(segments, 2);
+  const int columns = segments + 1;
+  const int rows = std::max(1, static_cast<int>(std::lround(c.plate_thickness / spacing)));
+  const double column_spacing = c.plate_width / segments;
+  const double bottom = scene.still_water_level + c.plate_drop_height;
+  const double height = (rows - 1) * spacing;
+
+  RigidBody<2> plate;
+  plate.name = "plate";
+  plate.mass = c.plate_mass;
+  plate.position = {0.0, bottom + 0.5 * height};
+  plate.free_axes = c.plate_motion == "vertical" ? Vec2{0.0, 1.0} : Vec2{0.0, 0.0};
+  plate.held = c.plate_motion == "fixed";
+  plate.local_lower = {-0.5 * c.plate_width, -0.5 * height};
+  plate.local_upper = {0.5 * c.plate_width, 0.5 * height};
+  plate.column_spacing = column_spacing;
+
+  const double particle_mass = c.plate_mass / (static_cast<double>(columns) * rows);
+  const double density = c.plate_mass / (c.plate_width * c.plate_thickness); // sigma / t
+  const auto body_index = static_cast<std::int32_t>(scene.bodies.size());
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      const Vec2 offset{-0.5 * c.plate_width + i * column_spacing, -0.5 * height + j * spacing};
+      scene.solids.add(plate.position + offset, particle_mass, density, body_index, offset);
+    }
+  scene.bodies.push_back(plate);
+}
+
+/// Distance from x to the nearest solid surface line (tank inner layer or plate rectangle).
+double distance_to_solids(const Scene<2>& scene, const Vec2& x) {
+  double distance = 1e300;
+  if (scene.tank.present) {
+    const auto& lo = scene.tank.inner_layer_lower;
+    const auto& hi = scene.tank.inner_layer_upper;
+    distance = std::min({x[0] - lo[0], hi[0] - x[0], x[1] - lo[1]});
+    if (scene.tank.lid) distance = std::min(distance, hi[1] - x[1]);
+  }
+  for (const auto& body : scene.bodies) {
+    const Vec2 lo = body.lower();
+    const Vec2 hi = body.upper();
+    const double dx = std::max({lo[0] - x[0], 0.0, x[0] - hi[0]});
+    const double dy = std::max({lo[1] - x[1], 0.0, x[1] - hi[1]});
+    const bool inside = dx == 0.0 && dy == 0.0;
+    distance = std::min(distance, inside ? 0.0 : std::hypot(dx, dy));
+  }
+  return distance;
+}
+
+} // namespace
+
+Scene<2> build_scene(const Case& c) {
+  Scene<2> scene;
+  scene.phases = phase_constants<2>(c);
+  scene.still_water_level = c.water_enabled ? c.water_depth : 0.0;
+  build_tank(c, scene);
+  if (c.plate_enabled) build_plate(c, scene);
+
+  const double dp = c.dp;
+  const double x0 = -0.5 * c.tank_width;
+  const int tank_columns = static_cast<int>(std::floor(c.tank_width / dp + 1e-9));
+  const int tank_rows = static_cast<int>(std::floor(c.tank_height() / dp + 1e-9));
+  const int water_columns =
+      c.water_enabled ? static_cast<int>(std::floor(c.water_width / dp + 1e-9)) : 0;
+  const int water_rows = c.water_enabled ? static_cast<int>(std::lround(c.water_depth / dp)) : 0;
+  const double water_surface = water_rows * dp; // level the lattice represents
+  const PhaseConstants& water = scene.phases[static_cast<int>(Phase::water)];
+  const PhaseConstants& air = scene.phases[static_cast<int>(Phase::air)];
+  const double clearance = c.air_clearance * dp - 1e-9;
+
+  for (int j = 0; j < tank_rows; ++j)
+    for (int i = 0; i < tank_columns; ++i) {
+      const Vec2 x{x0 + (i + 0.5) * dp, (j + 0.5) * dp};
+      if (i < water_columns && j < water_rows) {
+        if (distance_to_solids(scene, x) <= 0.0) continue;
+        // Hydrostatic density from P = rho_0 g (H - y) through the inverse Tait law.
+        const double pressure = water.rest_density * c.gravity * (water_surface - x[1]);
+        scene.fluid.add(x, Phase::water, tait_density(water, pressure));
+      } else if (c.air_enabled && distance_to_solids(scene, x) >= clearance) {
+        scene.fluid.add(x, Phase::air, air.rest_density);
+      }
+    }
+  return scene;
+}
+
+} // namespace slamsph

@@ -1,0 +1,289 @@
+#include "slamsph/solver/run.hpp"
+
+#include "slamsph/io/csv.hpp"
+#include "slamsph/io/files.hpp"
+#include "slamsph/io/summary.hpp"
+#include "slamsph/io/vtk.hpp"
+#include "slamsph/solver/solver.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+namespace slamsph {
+
+namespace {
+
+constexpr double fluid_bytes_per_particle = 130.0; // fields + sort scratch, see docs/method.md
+constexpr double solid_bytes_per_particle = 110.0;
+
+struct CaseFigures {
+  std::size_t water = 0, air = 0, tank = 0, body = 0;
+  double dt = 0.0;
+  double steps = 0.0;
+  double memory_bytes = 0.0;
+};
+
+CaseFigures case_figures(const Case& c, const Scene<2>& scene) {
+  CaseFigures figures;
+  figures.water = scene.count(Phase::water);
+  figures.air = scene.count(Phase::air);
+  figures.body = scene.count_solids(true);
+  figures.tank = scene.solids.size() - figures.body;
+  double max_sound_speed = c.water_sound_speed;
+  if (figures.air > 0) max_sound_speed = std::max(max_sound_speed, c.air_sound_speed());
+  figures.dt = c.cfl * c.smoothing_length() / max_sound_speed;
+  figures.steps = std::ceil((c.settle_time + c.end_time) / figures.dt);
+  figures.memory_bytes = fluid_bytes_per_particle * static_cast<double>(figures.water + figures.air) +
+                         solid_bytes_per_particle * static_cast<double>(scene.solids.size());
+  return figures;
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--";
+  const long s = std::lround(seconds);
+  if (s >= 3600) return fmt::format("{}h{:02}m", s / 3600, (s % 3600) / 60);
+  if (s >= 60) return fmt::format("{}m{:02}s", s / 60, s % 60);
+  return fmt::format("{}s", s);
+}
+
+class ProgressReporter {
+public:
+  ProgressReporter(bool enabled, double start, double end)
+      : enabled_(enabled), interactive_(isatty(fileno(stderr)) != 0), start_(start), end_(end),
+        clock_start_(std::chrono::steady_clock::now()) {}
+
+  void update(double time, std::uint64_t steps, bool force = false) {
+    if (!enabled_) return;
+    const double fraction = std::clamp((time - start_) / (end_ - start_), 0.0, 1.0);
+    const double elapsed = seconds_since_start();
+    if (interactive_) {
+      if (!force && elapsed - last_print_ < 0.5) return;
+    } else {
+      if (!force && fraction < next_fraction_) return;
+      next_fraction_ = std::floor(fraction / 0.05 + 1.0) * 0.05;
+    }
+    last_print_ = elapsed;
+    const double eta = fraction > 0 ? elapsed / fraction - elapsed : NAN;
+    const std::string line =
+        fmt::format("t = {:.4f} / {:.4f} s  ({:3.0f} %)  {:.0f} steps/s  elapsed {}  ETA {}", time, end_,
+                    100.0 * fraction, elapsed > 0 ? static_cast<double>(steps) / elapsed : 0.0,
+                    format_duration(elapsed), format_duration(eta));
+    if (interactive_) std::fprintf(stderr, "\r%-100s", line.c_str());
+    else std::fprintf(stderr, "%s\n", line.c_str());
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && interactive_) std::fprintf(stderr, "\n");
+  }
+  double seconds_since_start() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start_).count();
+  }
+
+private:
+  bool enabled_;
+  bool interactive_;
+  double start_, end_;
+  std::chrono::steady_clock::time_point clock_start_;
+  double last_print_ = -1e9;
+  double next_fraction_ = 0.0;
+};
+
+nlohmann::json peak_json(const EventTracker::Peak& peak, const char* unit) {
+  if (!peak.seen) return nullptr;
+  return {{"value", peak.value}, {"time", peak.time}, {"unit", unit}};
+}
+
+} // namespace
+
+std::string describe_case(const Case& c) {
+  const Scene<2> scene = build_scene(c);
+  const CaseFigures f = case_figures(c, scene);
+  std::string out;
+  out += fmt::format("case            {}\n", c.name);
+  out += fmt::format("particles       water {}  air {}  tank {}  plate {}  (total {})\n", f.water,
+                     f.air, f.tank, f.body, f.water + f.air + f.tank + f.body);
+  out += fmt::format("dp, h           {:.6g} m, {:.6g} m (h/dp = {:.4g}); boundary spacing {:.6g} m\n",
+                     c.dp, c.smoothing_length(), c.h_over_dp, c.boundary_spacing());
+  out += fmt::format("sound speed     water {:.4g} m/s, air {:.4g} m/s (c_f = {:.4g}, rule {})\n",
+                     c.water_sound_speed, c.air_sound_speed(), c.air_sound_speed_factor,
+                     c.sound_speed_rule);
+  out += fmt::format("time step       {:.4g} s (cfl {} x h / c_max{})\n", f.dt, c.cfl,
+                     f.air > 0 ? ", set by the air" : "");
+  out += fmt::format("steps           {:.0f} to t = {} s ({} s settling + {} s after release)\n",
+                     f.steps, c.end_time, c.settle_time, c.end_time);
+  out += fmt::format("memory          ~{:.1f} MiB\n", f.memory_bytes / (1024.0 * 1024.0));
+  if (c.plate_enabled)
+    out += fmt::format("plate           B = {} m, M = {} kg/m, t = {} m, bottom {} m above still water\n",
+                       c.plate_width, c.plate_mass, c.plate_thickness, c.plate_drop_height);
+  out += fmt::format("output          {}\n", c.output_directory);
+  return out;
+}
+
+RunResult run_case(const Case& c, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  RunResult result;
+  const fs::path out_dir = options.output_directory.empty() ? fs::path(c.output_directory)
+                                                            : options.output_directory;
+  result.output_directory = out_dir;
+  fs::create_directories(out_dir / "frames");
+  write_file_atomically(out_dir / "case.resolved.toml", resolved_case_toml(c));
+
+  Solver<2> solver(build_scene(c), solver_settings(c));
+  const Scene<2>& scene = solver.scene();
+  const CaseFigures figures = case_figures(c, scene);
+  result.particles = scene.fluid.size() + scene.solids.size();
+  const bool has_plate = !scene.bodies.empty();
+  std::optional<PlateProbes> probes;
+  if (has_plate) probes = make_plate_probes(c, scene, 0);
+
+  std::vector<std::string> columns{"t [s]"};
+  if (has_plate) {
+    for (const char* name : {"plate_bottom [m]", "plate_gap [m]", "plate_velocity [m/s]",
+                             "plate_acceleration [m/s^2]", "plate_specific_force [m/s^2]",
+                             "plate_force [N/m]"})
+      columns.emplace_back(name);
+    for (std::size_t p = 0; p < probes->positions.size(); ++p) columns.push_back(fmt::format("p{} [Pa]", p + 1));
+    for (std::size_t p = 0; p < probes->positions.size(); ++p)
+      columns.push_back(fmt::format("p{}_bottom [Pa]", p + 1));
+  }
+  for (const char* name : {"ke_water [J/m]", "ke_air [J/m]", "ke_plate [J/m]", "max_air_speed [m/s]",
+                           "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "dt [s]"})
+    columns.emplace_back(name);
+  TimeseriesWriter timeseries(out_dir / "timeseries.csv", columns);
+  PvdCollection pvd(out_dir / "particles.pvd");
+
+  const double start = solver.time();
+  const double end = c.end_time;
+  ProgressReporter progress(options.progress, start, end);
+  std::uint64_t rows_written = 0, frames_written = 0;
+  bool release_recorded = false;
+  nlohmann::json release_state;
+  auto plate_bottom = [&] { return scene.bodies[0].position[1] + scene.bodies[0].local_lower[1]; };
+
+  auto write_row = [&](const FluidReading& fluid) {
+    std::vector<double> row{solver.time()};
+    if (has_plate) {
+      const auto& plate = scene.bodies[0];
+      const ProbeReading reading = read_plate_probes(*probes, scene);
+      row.insert(row.end(), {plate_bottom(), plate_bottom() - scene.still_water_level, plate.velocity[1],
+                             plate.acceleration[1], plate.acceleration[1] + c.gravity, plate.fluid_force[1]});
+      row.insert(row.end(), reading.pressure.begin(), reading.pressure.end());
+      row.insert(row.end(), reading.pressure_bottom.begin(), reading.pressure_bottom.end());
+    }
+    row.insert(row.end(), {fluid.kinetic_water, fluid.kinetic_air, fluid.kinetic_bodies, fluid.max_air_speed,
+                           fluid.max_water_speed, fluid.mean_air_gauge_pressure,
+                           static_cast<double>(fluid.penetrations), solver.last_time_step()});
+    timeseries.write_row(row);
+    ++rows_written;
+  };
+  auto write_frame = [&] {
+    const std::string name = fmt::format("frames/particles_{:04}.vtp", frames_written);
+    write_particles_vtp(out_dir / name, scene);
+    pvd.add(solver.time(), name);
+    ++frames_written;
+  };
+  auto output_due = [&](double interval, std::uint64_t written) {
+    return solver.time() >= start + static_cast<double>(written) * interval - 1e-12;
+  };
+
+  auto record_outputs = [&] {
+    const bool row_due = output_due(c.output_interval, rows_written);
+    const bool frame_due = c.snapshot_interval > 0 && output_due(c.snapshot_interval, frames_written);
+    const bool release_due = !release_recorded && solver.time() >= 0.0;
+    if (!row_due && !frame_due && !release_due) return;
+    const FluidReading fluid = read_fluid(scene);
+    if (release_due) {
+      release_recorded = true;
+      release_state = {{"time", solver.time()},
+                       {"mean_air_gauge_pressure", fluid.mean_air_gauge_pressure},
+                       {"max_air_speed", fluid.max_air_speed},
+                       {"max_water_speed", fluid.max_water_speed},
+                       {"penetrations", fluid.penetrations}};
+      if (options.progress)
+        std::fprintf(stderr, "%sat release: mean air gauge pressure %.3g Pa, max air speed %.3g m/s, "
+                             "max water speed %.3g m/s\n",
+                     isatty(fileno(stderr)) ? "\n" : "", fluid.mean_air_gauge_pressure,
+                     fluid.max_air_speed, fluid.max_water_speed);
+    }
+    if (solver.time() >= 0.0) result.events.observe_fluid(solver.time(), fluid);
+    if (row_due) write_row(fluid);
+    if (frame_due) write_frame();
+  };
+
+  std::string failure;
+  try {
+    record_outputs();
+    while (solver.time() < end - 1e-12) {
+      solver.step(solver.next_time_step());
+      if (has_plate && solver.time() >= 0.0) {
+        const auto& plate = scene.bodies[0];
+        result.events.observe_body(solver.time(), plate_bottom() - scene.still_water_level,
+                                   plate.velocity[1], plate.acceleration[1]);
+        result.events.observe_probes(solver.time(), read_plate_probes(*probes, scene));
+      }
+      record_outputs();
+      progress.update(solver.time(), solver.step_count());
+    }
+    result.completed = true;
+  } catch (const SimulationError& error) {
+    failure = error.what();
+    result.failure = failure;
+    write_frame(); // the state at failure, for ParaView
+  }
+  progress.update(solver.time(), solver.step_count(), true);
+  progress.finish();
+  if (result.completed && frames_written > 0 && c.snapshot_interval > 0 &&
+      !output_due(c.snapshot_interval, frames_written - 1))
+    write_frame();
+
+  result.steps = solver.step_count();
+  result.simulated_time = solver.time();
+  result.wall_seconds = progress.seconds_since_start();
+
+  const auto& ev = result.events;
+  nlohmann::json summary;
+  summary["status"] = result.completed ? "completed" : "failed";
+  if (!result.completed) summary["failure"] = failure;
+  summary["particles"] = {{"water", figures.water}, {"air", figures.air}, {"tank", figures.tank},
+                          {"plate", figures.body}, {"total", result.particles}};
+  summary["steps"] = result.steps;
+  summary["simulated_time"] = {{"start", start}, {"end", solver.time()}, {"unit", "s"}};
+  summary["wall_seconds"] = result.wall_seconds;
+  summary["particle_steps_per_second"] =
+      result.wall_seconds > 0 ? static_cast<double>(result.particles) * result.steps / result.wall_seconds : 0.0;
+  summary["fluid_particle_steps_per_second"] =
+      result.wall_seconds > 0 ? static_cast<double>(figures.water + figures.air) * result.steps / result.wall_seconds
+                              : 0.0;
+  summary["release"] = release_state;
+  if (has_plate) {
+    summary["touchdown"] = ev.touchdown_speed.seen
+                               ? nlohmann::json{{"speed", ev.touchdown_speed.value},
+                                                {"time", ev.touchdown_speed.time},
+                                                {"gap", ev.touchdown_gap},
+                                                {"units", "m/s, s, m"}}
+                               : nlohmann::json(nullptr);
+    summary["peak_acceleration"] = peak_json(ev.peak_acceleration, "m/s^2");
+    nlohmann::json probes_json = nlohmann::json::array();
+    for (std::size_t p = 0; p < probes->positions.size(); ++p)
+      probes_json.push_back({{"name", fmt::format("p{}", p + 1)},
+                             {"position", probes->positions[p]},
+                             {"window_columns", probes->window_columns[p]},
+                             {"window_width", probes->window_widths[p]},
+                             {"peak", p < ev.peak_pressure.size() ? peak_json(ev.peak_pressure[p], "Pa") : nullptr},
+                             {"peak_bottom", p < ev.peak_pressure_bottom.size()
+                                                 ? peak_json(ev.peak_pressure_bottom[p], "Pa")
+                                                 : nullptr}});
+    summary["probes"] = probes_json;
+  }
+  summary["max_air_speed"] = peak_json(ev.max_air_speed, "m/s");
+  summary["max_penetrations"] = ev.max_penetrations;
+  summary["case"] = resolved_case_toml(c);
+  write_json(out_dir / "summary.json", summary);
+  return result;
+}
+
+} // namespace slamsph

@@ -1,0 +1,361 @@
+#include "slamsph/solver/solver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace slamsph {
+
+SolverSettings<2> solver_settings(const Case& c) {
+  SolverSettings<2> s;
+  s.smoothing_length = c.smoothing_length();
+  s.alpha = c.alpha;
+  s.epsilon = c.epsilon;
+  s.viscosity_approaching_only = c.viscosity == "approaching";
+  s.boundary = {c.boundary_coefficient, c.smoothing_length(), c.r_min_over_h * c.smoothing_length()};
+  s.gravity = {0.0, -c.gravity};
+  s.cfl = c.cfl;
+  s.acceleration_factor = c.acceleration_factor;
+  s.start_time = -c.settle_time;
+  s.release_time = 0.0;
+  s.damping_end_time = -c.settle_time + c.damping_time;
+  s.damping_rate = c.damping_rate;
+  return s;
+}
+
+template <int Dim>
+Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
+    : scene_(std::move(scene)), settings_(settings), kernel_(settings.smoothing_length),
+      time_(settings.start_time) {
+  const double support = kernel_.support_radius();
+  fluid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
+  solid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
+  for (std::size_t a = 0; a < scene_.fluid.size(); ++a)
+    max_sound_speed_ = std::max(max_sound_speed_, scene_.phase_of(scene_.fluid.phase[a]).sound_speed);
+  if (max_sound_speed_ == 0.0)
+    for (const auto& phase : scene_.phases) max_sound_speed_ = std::max(max_sound_speed_, phase.sound_speed);
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    auto& body = scene_.bodies[b];
+    place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
+  }
+  for (std::size_t k = 0; k < scene_.solids.size(); ++k)
+    if (!fluid_grid_.contains(scene_.solids.position[k]))
+      throw SimulationError(fmt::format("solid particle {} at ({}) lies outside the domain",
+                                        scene_.solids.id[k], scene_.solids.position[k][0]));
+  check_state();
+}
+
+template <int Dim>
+double Solver<Dim>::next_time_step() const {
+  const double h = settings_.smoothing_length;
+  double dt = settings_.cfl * h / max_sound_speed_;
+  if (settings_.acceleration_factor > 0.0) {
+    double max_acceleration = 0.0;
+    const auto& acc = scene_.fluid.acceleration;
+    for (std::size_t a = 0; a < acc.size(); ++a)
+      max_acceleration = std::max(max_acceleration, dot(acc[a], acc[a]));
+    max_acceleration = std::sqrt(max_acceleration);
+    if (max_acceleration > 0.0)
+      dt = std::min(dt, settings_.acceleration_factor * std::sqrt(h / max_acceleration));
+  }
+  return dt;
+}
+
+template <int Dim>
+void Solver<Dim>::step(double dt) {
+  for (auto& body : scene_.bodies)
+    if (time_ + 0.5 * dt >= settings_.release_time && body.held &&
+        body.free_axes != Vec<Dim>{})
+      body.held = false; // release at t = 0 (bodies with no free axis stay held)
+  drift_half(dt);
+  build_neighbours();
+  compute_pressure();
+  if (settings_.viscosity_approaching_only) {
+    compute_fluid_rates<true>();
+    compute_solid_reactions<true>();
+  } else {
+    compute_fluid_rates<false>();
+    compute_solid_reactions<false>();
+  }
+  compute_body_accelerations();
+  kick_and_drift(dt);
+  time_ += dt;
+  last_time_step_ = dt;
+  ++step_count_;
+  check_state();
+}
+
+template <int Dim>
+void Solver<Dim>::evaluate_rates() {
+  auto& f = scene_.fluid;
+  for (std::size_t a = 0; a < f.size(); ++a) {
+    f.density_mid[a] = f.density[a];
+    f.velocity_predicted[a] = f.velocity[a];
+  }
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    auto& body = scene_.bodies[b];
+    body.velocity_predicted = body.velocity;
+    place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
+  }
+  build_neighbours();
+  compute_pressure();
+  if (settings_.viscosity_approaching_only) {
+    compute_fluid_rates<true>();
+    compute_solid_reactions<true>();
+  } else {
+    compute_fluid_rates<false>();
+    compute_solid_reactions<false>();
+  }
+  compute_body_accelerations();
+}
+
+// Step 1: x^{n+1/2} = x^n + dt/2 v^n; rho^{n+1/2} = rho^n + dt/2 D^{n-1/2}; v* = v^n + dt/2 F^{n-1/2}
+template <int Dim>
+void Solver<Dim>::drift_half(double dt) {
+  auto& f = scene_.fluid;
+  const std::size_t n = f.size();
+  const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    f.position[a] += half * f.velocity[a];
+    f.density_mid[a] = f.density[a] + half * f.density_rate[a];
+    f.velocity_predicted[a] = f.velocity[a] + half * f.acceleration[a];
+  }
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    auto& body = scene_.bodies[b];
+    if (body.held) {
+      body.velocity = {};
+      body.velocity_predicted = {};
+    } else {
+      body.position += half * body.velocity;
+      body.velocity_predicted = body.velocity + half * body.acceleration;
+    }
+    place_particles(scene_.solids, static_cast<int>(b), body, body.velocity_predicted);
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::build_neighbours() {
+  auto& f = scene_.fluid;
+  for (std::size_t a = 0; a < f.size(); ++a)
+    if (!fluid_grid_.contains(f.position[a])) fail_particle(a, "left the domain");
+  fluid_grid_.sort(f.position, order_);
+  f.reorder(order_, vec_scratch_, scalar_scratch_);
+  if (!scene_.bodies.empty() || step_count_ == 0) {
+    auto& s = scene_.solids;
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (!solid_grid_.contains(s.position[k]))
+        throw SimulationError(fmt::format("t = {:.6g} s, step {}: solid particle {} (body {}) left "
+                                          "the domain at ({:.6g}, {:.6g})",
+                                          time_, step_count_, s.id[k], s.body[k], s.position[k][0],
+                                          s.position[k][1]));
+    solid_grid_.sort(s.position, order_);
+    s.reorder(order_, vec_scratch_, scalar_scratch_);
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::compute_pressure() {
+  auto& f = scene_.fluid;
+  const std::size_t n = f.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a)
+    f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
+}
+
+// Step 2: F^{n+1/2} and D^{n+1/2} of every fluid particle, gathered over its neighbours
+// (paper eqs. 1, 3-9). The sum order per particle is fixed, so results do not depend on threads.
+template <int Dim>
+template <bool ApproachingOnly>
+void Solver<Dim>::compute_fluid_rates() {
+  auto& f = scene_.fluid;
+  const auto& s = scene_.solids;
+  const std::size_t n = f.size();
+  const double h = settings_.smoothing_length;
+  const double support_squared = 4.0 * h * h;
+  const double r_min = settings_.boundary.r_min;
+  const double epsilon = settings_.epsilon;
+  std::array<double, phase_count> rest_density{}, sound_speed{}, nu{}, mass{};
+  for (int p = 0; p < phase_count; ++p) {
+    rest_density[p] = scene_.phases[p].rest_density;
+    sound_speed[p] = scene_.phases[p].sound_speed;
+    nu[p] = scene_.phases[p].kinematic_viscosity;
+    mass[p] = scene_.phases[p].particle_mass;
+  }
+  const auto& kernel = kernel_;
+  const auto& boundary = settings_.boundary;
+  const Vec<Dim> gravity = settings_.gravity;
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    const Vec<Dim> x_a = f.position[a];
+    const Vec<Dim> v_a = f.velocity_predicted[a];
+    const double rho_a = f.density_mid[a];
+    const double p_a = f.pressure[a];
+    const int phase_a = static_cast<int>(f.phase[a]);
+    Vec<Dim> acceleration{};
+    double density_rate = 0.0;
+
+    fluid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t b = begin; b < end; ++b) {
+        const Vec<Dim> x_ab = x_a - f.position[b];
+        const double r2 = dot(x_ab, x_ab);
+        if (r2 >= support_squared || b == a) continue;
+        const double r = std::sqrt(r2);
+        const double grad_factor = kernel.gradient_factor(r); // grad_a W_ab = grad_factor x_ab
+        const Vec<Dim> v_ab = v_a - f.velocity_predicted[b];
+        const double v_dot_x = dot(v_ab, x_ab);
+        const double rho_b = f.density_mid[b];
+        const int phase_b = static_cast<int>(f.phase[b]);
+
+        density_rate += continuity_term(rho_a, mass[phase_b] / rho_b, grad_factor * v_dot_x);
+
+        const double pressure_ab = pressure_term(p_a, f.pressure[b], rho_a, rho_b);
+        double bracket = pressure_ab;
+        if (phase_a != phase_b)
+          bracket += interface_term(epsilon, rest_density[phase_a], rest_density[phase_b], pressure_ab);
+        if (!ApproachingOnly || v_dot_x < 0.0) {
+          const double viscosity_ratio =
+              phase_a == phase_b ? like_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b)
+                                 : unlike_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b);
+          bracket += viscosity_term(viscosity_ratio, v_dot_x, std::max(r, r_min), h);
+        }
+        // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
+        acceleration -= (mass[phase_b] * bracket * grad_factor) * x_ab;
+      }
+    });
+
+    solid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t k = begin; k < end; ++k) {
+        const Vec<Dim> x_ak = x_a - s.position[k];
+        const double r2 = dot(x_ak, x_ak);
+        if (r2 >= support_squared) continue;
+        const double r = std::sqrt(r2);
+        acceleration += boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
+        const Vec<Dim> v_ak = v_a - s.velocity[k];
+        if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
+          acceleration += boundary_viscous_force(boundary, kernel, nu[phase_a], rho_a, s.density[k],
+                                                 s.mass[k], x_ak, v_ak, r);
+      }
+    });
+
+    f.acceleration[a] = acceleration + gravity;
+    f.density_rate[a] = density_rate;
+  }
+}
+
+// Reaction on every solid particle: F_k = -sum_a m_a (f^BF_ak + f^BV_ak) (method.md §1.6-1.8),
+// evaluated with the same functions and arguments as the fluid side, so the pair is exactly
+// equal and opposite.
+template <int Dim>
+template <bool ApproachingOnly>
+void Solver<Dim>::compute_solid_reactions() {
+  const auto& f = scene_.fluid;
+  auto& s = scene_.solids;
+  const std::size_t n = s.size();
+  const double h = settings_.smoothing_length;
+  const double support_squared = 4.0 * h * h;
+  std::array<double, phase_count> sound_speed{}, nu{}, mass{};
+  for (int p = 0; p < phase_count; ++p) {
+    sound_speed[p] = scene_.phases[p].sound_speed;
+    nu[p] = scene_.phases[p].kinematic_viscosity;
+    mass[p] = scene_.phases[p].particle_mass;
+  }
+  const auto& kernel = kernel_;
+  const auto& boundary = settings_.boundary;
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec<Dim> x_k = s.position[k];
+    const Vec<Dim> v_k = s.velocity[k];
+    Vec<Dim> force{};
+    fluid_grid_.for_each_neighbour_range(x_k, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t a = begin; a < end; ++a) {
+        const Vec<Dim> x_ak = f.position[a] - x_k;
+        const double r2 = dot(x_ak, x_ak);
+        if (r2 >= support_squared) continue;
+        const double r = std::sqrt(r2);
+        const int phase_a = static_cast<int>(f.phase[a]);
+        Vec<Dim> acceleration_a =
+            boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
+        const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
+        if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
+          acceleration_a += boundary_viscous_force(boundary, kernel, nu[phase_a], f.density_mid[a],
+                                                   s.density[k], s.mass[k], x_ak, v_ak, r);
+        force -= mass[phase_a] * acceleration_a;
+      }
+    });
+    s.force[k] = force;
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::compute_body_accelerations() {
+  const auto& s = scene_.solids;
+  for (auto& body : scene_.bodies) body.fluid_force = {};
+  for (std::size_t k = 0; k < s.size(); ++k) // fixed order: the reduction is thread-independent
+    if (s.body[k] >= 0) scene_.bodies[static_cast<std::size_t>(s.body[k])].fluid_force += s.force[k];
+  for (auto& body : scene_.bodies)
+    body.acceleration = body.held ? Vec<Dim>{} : body.acceleration_from(body.fluid_force, settings_.gravity);
+}
+
+// Step 3: v^{n+1} = v^n + dt F; x^{n+1} = x^{n+1/2} + dt/2 v^{n+1};
+// rho^{n+1} = rho^n (2 + eps)/(2 - eps), eps = dt D / rho^{n+1/2}
+template <int Dim>
+void Solver<Dim>::kick_and_drift(double dt) {
+  auto& f = scene_.fluid;
+  const std::size_t n = f.size();
+  const double half = 0.5 * dt;
+  const double midpoint_time = time_ + half;
+  const double damping =
+      midpoint_time < settings_.damping_end_time ? std::exp(-settings_.damping_rate * dt) : 1.0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    f.velocity[a] = (f.velocity[a] + dt * f.acceleration[a]) * damping;
+    f.position[a] += half * f.velocity[a];
+    const double eps = dt * f.density_rate[a] / f.density_mid[a];
+    f.density[a] *= (2.0 + eps) / (2.0 - eps);
+  }
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    auto& body = scene_.bodies[b];
+    if (!body.held) {
+      body.velocity += dt * body.acceleration;
+      body.position += half * body.velocity;
+    }
+    place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::check_state() const {
+  const auto& f = scene_.fluid;
+  const std::size_t n = f.size();
+  std::size_t first_bad = n;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (std::size_t a = 0; a < n; ++a) {
+    bool good = std::isfinite(f.density[a]) && f.density[a] > 0.0 && fluid_grid_.contains(f.position[a]);
+    for (int d = 0; d < Dim; ++d) good = good && std::isfinite(f.velocity[a][d]);
+    if (!good) first_bad = std::min(first_bad, a);
+  }
+  if (first_bad < n) fail_particle(first_bad, "has a non-finite or non-positive field, or left the domain");
+}
+
+template <int Dim>
+void Solver<Dim>::fail_particle(std::size_t a, const std::string& what) const {
+  const auto& f = scene_.fluid;
+  std::string position, velocity;
+  for (int d = 0; d < Dim; ++d) {
+    position += fmt::format("{}{:.6g}", d ? ", " : "", f.position[a][d]);
+    velocity += fmt::format("{}{:.6g}", d ? ", " : "", f.velocity[a][d]);
+  }
+  throw SimulationError(fmt::format(
+      "t = {:.6g} s, step {}: fluid particle {} ({}) {}: position ({}) m, velocity ({}) m/s, "
+      "density {:.6g} kg/m^3",
+      time_, step_count_, f.id[a], f.phase[a] == Phase::water ? "water" : "air", what, position,
+      velocity, f.density[a]));
+}
+
+template class Solver<2>;
+
+} // namespace slamsph

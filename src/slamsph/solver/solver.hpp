@@ -1,0 +1,91 @@
+// Solver<Dim>: the step loop. One step is drift -> neighbours -> forces -> kick + drift, with the
+// rigid bodies advanced alongside (method.md §1.9, position Verlet with symplectic density).
+#pragma once
+
+#include "slamsph/neighbors/cell_grid.hpp"
+#include "slamsph/physics/boundary_terms.hpp"
+#include "slamsph/physics/fluid_terms.hpp"
+#include "slamsph/physics/kernel.hpp"
+#include "slamsph/scene/scene.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace slamsph {
+
+/// A run that can no longer continue: non-finite state, a particle outside the domain, ...
+class SimulationError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+template <int Dim>
+struct SolverSettings {
+  double smoothing_length = 0.0;
+  double alpha = 0.5;
+  double epsilon = 0.08;
+  bool viscosity_approaching_only = false;
+  BoundaryTermConstants boundary{};
+  Vec<Dim> gravity{};
+  double cfl = 0.5;
+  double acceleration_factor = 0.25;
+  double start_time = 0.0;       // -settle
+  double release_time = 0.0;     // bodies are held before this time
+  double damping_end_time = 0.0; // velocities are damped while t < this
+  double damping_rate = 0.0;     // [1/s]
+};
+
+SolverSettings<2> solver_settings(const Case& c);
+
+template <int Dim>
+class Solver {
+public:
+  Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings);
+
+  /// dt = cfl min_phase(h / c) limited by factor sqrt(h / max|a|) (method.md §1.9).
+  double next_time_step() const;
+  /// Advances the state by dt. Throws SimulationError when the state becomes invalid.
+  void step(double dt);
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return step_count_; }
+  double last_time_step() const { return last_time_step_; }
+  const Scene<Dim>& scene() const { return scene_; }
+  Scene<Dim>& scene() { return scene_; }
+  const SolverSettings<Dim>& settings() const { return settings_; }
+  const WendlandC2<Dim>& kernel() const { return kernel_; }
+  /// Recomputes pressure, rates and reactions at the current state without advancing (tests).
+  void evaluate_rates();
+
+private:
+  void drift_half(double dt);
+  void build_neighbours();
+  void compute_pressure();
+  template <bool ApproachingOnly>
+  void compute_fluid_rates();
+  template <bool ApproachingOnly>
+  void compute_solid_reactions();
+  void compute_body_accelerations();
+  void kick_and_drift(double dt);
+  void check_state() const;
+  [[noreturn]] void fail_particle(std::size_t a, const std::string& what) const;
+
+  Scene<Dim> scene_;
+  SolverSettings<Dim> settings_;
+  WendlandC2<Dim> kernel_;
+  CellGrid<Dim> fluid_grid_;
+  CellGrid<Dim> solid_grid_;
+  std::vector<std::uint32_t> order_;
+  std::vector<Vec<Dim>> vec_scratch_;
+  std::vector<double> scalar_scratch_;
+  double max_sound_speed_ = 0.0;
+  double time_ = 0.0;
+  double last_time_step_ = 0.0;
+  std::uint64_t step_count_ = 0;
+};
+
+extern template class Solver<2>;
+
+} // namespace slamsph
