@@ -1,1 +1,3 @@
-
+add_executable(bench_plate_drop plate_drop_bench.cpp)
+target_link_libraries(bench_plate_drop PRIVATE slamsph_core)
+target_compile_definitions(bench_plate_drop PRIVATE SLAMSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

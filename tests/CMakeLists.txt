@@ -1,1 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(slamsph_unit_tests
+  unit/kernel_test.cpp
+  unit/eos_test.cpp
+  unit/fluid_terms_test.cpp
+  unit/case_test.cpp
+  unit/conservation_test.cpp
+  unit/bodies_test.cpp
+)
+target_link_libraries(slamsph_unit_tests PRIVATE slamsph_core GTest::gtest_main)
+gtest_discover_tests(slamsph_unit_tests PROPERTIES LABELS unit)
+
+add_executable(slamsph_validation_tests validation/still_water_test.cpp)
+target_link_libraries(slamsph_validation_tests PRIVATE slamsph_core GTest::gtest_main)
+gtest_discover_tests(slamsph_validation_tests PROPERTIES LABELS validation TIMEOUT 900)
+
+add_test(NAME cli.bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:slamsph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input)
+add_test(NAME cli.determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:slamsph>
+                 ${PROJECT_SOURCE_DIR}/cases/plate_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_determinism)
+add_test(NAME cli.shipped_cases_check
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cases.sh $<TARGET_FILE:slamsph>
+                 ${PROJECT_SOURCE_DIR}/cases)
+set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check PROPERTIES LABELS cli)

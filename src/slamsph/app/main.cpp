@@ -16,8 +16,15 @@ constexpr int exit_bad_input = 2;
 constexpr int exit_simulation_failed = 3;
 
 int run_command(const std::string& case_file, const std::vector<std::string>& overrides,
-                const std::string& out_dir, bool quiet) {
+                const std::string& out_dir, bool quiet, bool force) {
   const slamsph::Case c = slamsph::load_case(case_file, overrides);
+  const std::filesystem::path folder = out_dir.empty() ? std::filesystem::path(c.output_directory)
+                                                       : std::filesystem::path(out_dir);
+  if (!force && (std::filesystem::exists(folder / "summary.json") ||
+                 std::filesystem::exists(folder / "timeseries.csv")))
+    throw slamsph::CaseError(fmt::format("{}: the folder holds another run; use --force to "
+                                         "overwrite it, or --out to choose another folder",
+                                         folder.string()));
   if (!quiet) std::fputs(slamsph::describe_case(c).c_str(), stdout);
   std::fflush(stdout);
   slamsph::RunOptions options;
@@ -58,13 +65,14 @@ int main(int argc, char** argv) {
 
   std::string case_file, out_dir;
   std::vector<std::string> overrides;
-  bool quiet = false;
+  bool quiet = false, force = false;
   auto* run = app.add_subcommand("run", "Run a case");
   run->add_option("case", case_file, "Case file (TOML)")->required();
   run->add_option("--out", out_dir, "Run folder (default: output.directory of the case)");
   run->add_option("--set", overrides, "Override a key: --set dotted.key=value (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_flag("--quiet", quiet, "No progress output");
+  run->add_flag("--force", force, "Overwrite a run folder that holds another run");
 
   auto* check = app.add_subcommand("check", "Print the resolved case and run nothing");
   check->add_option("case", case_file, "Case file (TOML)")->required();
@@ -82,7 +90,7 @@ int main(int argc, char** argv) {
   if (threads > 0) omp_set_num_threads(threads);
 
   try {
-    if (*run) return run_command(case_file, overrides, out_dir, quiet);
+    if (*run) return run_command(case_file, overrides, out_dir, quiet, force);
     if (*check) {
       const slamsph::Case c = slamsph::load_case(case_file, overrides);
       std::fputs(slamsph::describe_case(c).c_str(), stdout);

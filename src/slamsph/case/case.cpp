@@ -304,6 +304,11 @@ void resolve_and_validate(Case& c) {
         1.0 + 2.0 * (c.sound_speed_rule == "ln" ? std::log(ratio) : std::log10(ratio));
   }
   v.within("physics.air_sound_speed_factor", c.air_sound_speed_factor, 1e-3, 1e3);
+  if (!is_set(c, "probes.positions")) {
+    c.probe_positions.clear();
+    for (double x : {0.0, 0.05, 0.15, 0.20})
+      if (x <= 0.5 * c.plate_width) c.probe_positions.push_back(x);
+  }
   if (!is_set(c, "output.directory")) c.output_directory = "runs/" + c.name;
   if (c.output_directory.empty()) v.fail("output.directory", "must not be empty");
 

@@ -39,7 +39,7 @@ struct Case {
 
   // [air]
   bool air_enabled = true;
-  double air_clearance = 1.0; // air lattice points closer than this many dp to a solid are removed
+  double air_clearance = 2.2; // air lattice points closer than this many dp to a solid are removed (§5.2)
 
   // [plate]
   bool plate_enabled = true;

@@ -88,7 +88,8 @@ const std::vector<KeySpec>& schema_table() {
        "Interval between VTK particle frames; 0 writes none.", nullptr},
       {"output.directory", &Case::output_directory, "-", "Run folder.", "runs/<case.name>"},
       {"probes.positions", &Case::probe_positions, "m",
-       "Probe distances from the plate centre (strip-force pressure, method.md §1.10).", nullptr},
+       "Probe distances from the plate centre (strip-force pressure, method.md §1.10).",
+       "those of P1-P4 = [0, 0.05, 0.15, 0.20] that lie on the plate"},
       {"probes.half_width", &Case::probe_half_width, "m",
        "Half-width of each probe window (plate columns with |x - x_p| <= this).", nullptr},
   };

@@ -1,5 +1,7 @@
 #include "slamsph/observe/observers.hpp"
 
+#include "slamsph/physics/kernel.hpp"
+
 #include <cmath>
 #include <set>
 
@@ -87,6 +89,21 @@ FluidReading read_fluid(const Scene<2>& scene) {
   for (const auto& body : scene.bodies)
     r.kinetic_bodies += 0.5 * body.mass * dot(body.velocity, body.velocity);
   return r;
+}
+
+double interpolate_pressure(const Scene<2>& scene, double smoothing_length, const Vec2& point) {
+  const WendlandC2<2> kernel(smoothing_length);
+  const auto& f = scene.fluid;
+  double weighted = 0.0, weights = 0.0;
+  for (std::size_t b = 0; b < f.size(); ++b) {
+    const double w = kernel.value(norm(point - f.position[b]));
+    if (w == 0.0) continue;
+    const PhaseConstants& phase = scene.phase_of(f.phase[b]);
+    const double volume = phase.particle_mass / f.density[b];
+    weighted += tait_pressure(phase, f.density[b]) * w * volume;
+    weights += w * volume;
+  }
+  return weights > 0.0 ? weighted / weights : std::nan("");
 }
 
 void EventTracker::observe_body(double time, double gap, double velocity, double acceleration) {

@@ -40,6 +40,10 @@ struct FluidReading {
 };
 FluidReading read_fluid(const Scene<2>& scene);
 
+/// Kernel-interpolated (Shepard-normalised) pressure at a point, over fluid particles only:
+/// p(x) = sum_b P_b W(x - x_b) V_b / sum_b W(x - x_b) V_b, V_b = m_b / rho_b. NaN if no neighbour.
+double interpolate_pressure(const Scene<2>& scene, double smoothing_length, const Vec2& point);
+
 /// Peak and event tracking over the run, fed once per step after release.
 class EventTracker {
 public:

@@ -19,7 +19,7 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.acceleration_factor = c.acceleration_factor;
   s.start_time = -c.settle_time;
   s.release_time = 0.0;
-  s.damping_end_time = -c.settle_time + c.damping_time;
+  s.damping_end_time = std::min(-c.settle_time + c.damping_time, 0.0); // damping only while settling
   s.damping_rate = c.damping_rate;
   return s;
 }
@@ -37,6 +37,7 @@ Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
     for (const auto& phase : scene_.phases) max_sound_speed_ = std::max(max_sound_speed_, phase.sound_speed);
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
+    if (time_ < settings_.release_time) body.held = true; // settling: bodies held until release
     place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
   }
   for (std::size_t k = 0; k < scene_.solids.size(); ++k)

@@ -1,0 +1,51 @@
+# slamsph: `make demo` and `make test` work on a fresh Debian 12 machine as root.
+BUILD_DIR := build
+JOBS ?= $(shell nproc)
+PYTHON := /usr/bin/python3
+
+# Debian 12 packages: to build and test, and (demo) to plot.
+BUILD_PACKAGES := cmake make g++ libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev \
+                  libgtest-dev libbenchmark-dev
+DEMO_PACKAGES := python3-matplotlib
+
+DEMO_RUN := runs/demo
+
+.PHONY: all deps demo-deps build test demo bench clean
+
+all: build
+
+define install_missing
+	@missing=""; for p in $(1); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  if [ "$$(id -u)" -ne 0 ]; then echo "error: run as root (or install:$$missing)"; exit 1; fi; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+endef
+
+deps:
+	$(call install_missing,$(BUILD_PACKAGES))
+
+demo-deps:
+	$(call install_missing,$(DEMO_PACKAGES))
+
+build: deps
+	cmake --preset release
+	cmake --build --preset release -j $(JOBS)
+
+test: build
+	ctest --preset release
+
+# The default air-cushion case (P45 with air) at a coarse resolution, then its plots.
+demo: build demo-deps
+	./$(BUILD_DIR)/slamsph run cases/plate_drop.toml --set resolution.dp=0.01 --out $(DEMO_RUN) --force
+	$(PYTHON) scripts/plot_run.py $(DEMO_RUN)
+	@echo "demo results: $(DEMO_RUN)/ (timeseries.csv, summary.json, plots/*.png, particles.pvd for ParaView)"
+
+bench: build
+	./$(BUILD_DIR)/bench/bench_plate_drop
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Each class of bad input exits non-zero (2) with a message naming the problem, and runs nothing.
+set -u
+slamsph=$1
+work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+failures=0
+good='[case]
+name = "t"
+[plate]
+width = 0.45
+mass = 62.5
+drop_height = 0.1
+'
+printf '%s' "$good" > good.toml
+printf '[plate]\nwidth = = 1\n' > syntax.toml
+printf '[plate]\nwidht = 0.45\n' > unknown.toml
+printf '[plate]\nwidth = "wide"\n' > type.toml
+
+expect() { # expect NAME PATTERN -- command...
+  local name=$1 pattern=$2; shift 3
+  local out rc
+  out=$("$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -q -- "$pattern" <<<"$out"; then
+    echo "FAIL $name: exit $rc, stderr: $out"; failures=$((failures + 1))
+  else
+    echo "ok   $name: $out"
+  fi
+}
+expect missing-file "not found" -- "$slamsph" check nothing.toml
+expect syntax "syntax.toml:2:" -- "$slamsph" check syntax.toml
+expect unknown-key "did you mean 'plate.width'" -- "$slamsph" check unknown.toml
+expect wrong-type "expects a number" -- "$slamsph" check type.toml
+expect dp-zero "resolution.dp" -- "$slamsph" check good.toml --set resolution.dp=0
+expect water-deeper-than-tank "tank.lid_height" -- "$slamsph" check good.toml --set tank.lid_height=-0.2
+expect plate-outside-tank "does not fit" -- "$slamsph" check good.toml --set tank.width=0.3
+expect plate-above-lid "above the lid" -- "$slamsph" check good.toml --set plate.drop_height=0.7
+expect negative-drop "plate.drop_height" -- "$slamsph" check good.toml --set plate.drop_height=-0.1
+expect set-unknown-key "did you mean" -- "$slamsph" check good.toml --set plate.wdth=1
+expect set-bad-value "is not a number" -- "$slamsph" check good.toml --set plate.width=abc
+expect run-refuses-bad-input "resolution.dp" -- "$slamsph" run good.toml --set resolution.dp=-1 --out run
+[ -e run/timeseries.csv ] && { echo "FAIL a refused run wrote output"; failures=$((failures + 1)); }
+echo "$((12 - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]

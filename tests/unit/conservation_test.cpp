@@ -1,0 +1,110 @@
+// Conservation: a free patch of water and air keeps sum m v to round-off (pair terms antisymmetric),
+// and every fluid-solid pair force has its exact reaction on the solid particle.
+#include "slamsph/solver/solver.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace slamsph;
+
+namespace {
+
+Scene<2> free_patch() {
+  Case c = test::make_case("[plate]\nenabled = false\n[tank]\nwidth = 1.0\n", {"resolution.dp=0.01"});
+  Scene<2> scene;
+  scene.phases = phase_constants<2>(c);
+  scene.domain_lower = {-1.0, -1.0};
+  scene.domain_upper = {1.0, 1.0};
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> jitter(-0.1, 0.1);
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) {
+      const bool water = j < 8;
+      const double rest = water ? 1000.0 : 1.29;
+      scene.fluid.add({(i + 0.5) * c.dp, (j + 0.5) * c.dp}, water ? Phase::water : Phase::air,
+                      rest * (1.0 + 0.01 * jitter(rng)));
+      scene.fluid.velocity.back() = {jitter(rng), jitter(rng)};
+    }
+  return scene;
+}
+
+Vec2 momentum(const Scene<2>& scene) {
+  Vec2 p{};
+  for (std::size_t a = 0; a < scene.fluid.size(); ++a)
+    p += scene.phase_of(scene.fluid.phase[a]).particle_mass * scene.fluid.velocity[a];
+  for (const auto& body : scene.bodies) p += body.mass * body.velocity;
+  return p;
+}
+
+double momentum_scale(const Scene<2>& scene) {
+  double s = 0.0;
+  for (std::size_t a = 0; a < scene.fluid.size(); ++a)
+    s += scene.phase_of(scene.fluid.phase[a]).particle_mass * norm(scene.fluid.velocity[a]);
+  return s;
+}
+
+} // namespace
+
+class FreePatch : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
+  SolverSettings<2> settings;
+  settings.smoothing_length = 0.015;
+  settings.boundary = {0.02, 0.015, 1.5e-5};
+  settings.gravity = {0.0, 0.0};
+  settings.viscosity_approaching_only = GetParam();
+  settings.acceleration_factor = 0.0;
+  Solver<2> solver(free_patch(), settings);
+  const Vec2 before = momentum(solver.scene());
+  const double scale = momentum_scale(solver.scene());
+  for (int n = 0; n < 200; ++n) solver.step(solver.next_time_step());
+  const Vec2 after = momentum(solver.scene());
+  EXPECT_LT(norm(after - before), 1e-12 * scale) << "scale " << scale;
+  // and the patch really moved: the test is not vacuous
+  double kinetic_change = 0.0;
+  for (std::size_t a = 0; a < solver.scene().fluid.size(); ++a)
+    kinetic_change += norm(solver.scene().fluid.acceleration[a]);
+  EXPECT_GT(kinetic_change, 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(ViscosityModes, FreePatch, ::testing::Values(false, true));
+
+TEST(FluidSolid, PairForcesAreEqualAndOpposite) {
+  // Water, air, tank and plate close together, random velocities: the fluid's total momentum rate
+  // from solids equals minus the sum of the reactions on the solid particles.
+  const Case c = test::make_case(R"(
+[tank]
+width = 0.4
+lid_height = 0.1
+[water]
+depth = 0.1
+[plate]
+width = 0.2
+mass = 27.7
+drop_height = 0.005
+[physics]
+water_sound_speed = 14.0
+)", {"resolution.dp=0.01"});
+  Scene<2> scene = build_scene(c);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+  for (auto& v : scene.fluid.velocity) v = {jitter(rng), jitter(rng)};
+  scene.bodies[0].velocity = {0.0, -1.0};
+  SolverSettings<2> settings = solver_settings(c);
+  settings.start_time = 0.0; // released: the plate moves
+  Solver<2> solver(std::move(scene), settings);
+  solver.evaluate_rates();
+  const auto& s = solver.scene();
+  Vec2 fluid_rate{}, reaction{};
+  double scale = 0.0;
+  for (std::size_t a = 0; a < s.fluid.size(); ++a) {
+    const double m = s.phase_of(s.fluid.phase[a]).particle_mass;
+    fluid_rate += m * (s.fluid.acceleration[a] - settings.gravity);
+    scale += m * norm(s.fluid.acceleration[a] - settings.gravity);
+  }
+  for (std::size_t k = 0; k < s.solids.size(); ++k) reaction += s.solids.force[k];
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(norm(fluid_rate + reaction), 1e-10 * scale);
+}
