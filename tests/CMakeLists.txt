@@ -25,4 +25,8 @@ add_test(NAME cli.determinism
 add_test(NAME cli.shipped_cases_check
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cases.sh $<TARGET_FILE:slamsph>
                  ${PROJECT_SOURCE_DIR}/cases)
-set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check PROPERTIES LABELS cli)
+add_test(NAME cli.signals
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/signals.sh $<TARGET_FILE:slamsph>
+                 ${PROJECT_SOURCE_DIR}/cases/plate_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_signals)
+set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.signals
+                     PROPERTIES LABELS cli)

@@ -31,6 +31,11 @@ int run_command(const std::string& case_file, const std::vector<std::string>& ov
   options.output_directory = out_dir;
   options.progress = !quiet;
   const slamsph::RunResult result = slamsph::run_case(c, options);
+  if (result.interrupted_by != 0) {
+    std::fprintf(stderr, "slamsph: interrupted by signal %d at t = %.6g s; outputs flushed in %s\n",
+                 result.interrupted_by, result.simulated_time, result.output_directory.string().c_str());
+    return 128 + result.interrupted_by;
+  }
   if (!result.completed) {
     std::fprintf(stderr, "slamsph: run stopped: %s\n", result.failure.c_str());
     std::fprintf(stderr, "slamsph: the state at failure is the last frame in %s\n",

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -16,6 +17,29 @@
 namespace slamsph {
 
 namespace {
+
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int signal_number) { stop_signal = signal_number; }
+
+/// SIGINT/SIGTERM ask the run loop to stop after the current step; restored on scope exit.
+class StopSignals {
+public:
+  StopSignals() {
+    stop_signal = 0;
+    previous_int_ = std::signal(SIGINT, request_stop);
+    previous_term_ = std::signal(SIGTERM, request_stop);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
+};
 
 constexpr double fluid_bytes_per_particle = 130.0; // fields + sort scratch, see docs/method.md
 constexpr double solid_bytes_per_particle = 110.0;
@@ -215,9 +239,14 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   };
 
   std::string failure;
+  const StopSignals stop_signals;
   try {
     record_outputs();
     while (solver.time() < end - 1e-12) {
+      if (stop_signal != 0) {
+        result.interrupted_by = stop_signal;
+        break;
+      }
       solver.step(solver.next_time_step());
       if (has_plate && solver.time() >= 0.0) {
         const auto& plate = scene.bodies[0];
@@ -228,7 +257,12 @@ RunResult run_case(const Case& c, const RunOptions& options) {
       record_outputs();
       progress.update(solver.time(), solver.step_count());
     }
-    result.completed = true;
+    if (result.interrupted_by != 0) {
+      write_row(read_fluid(scene)); // the state where the run stopped
+      write_frame();
+    } else {
+      result.completed = true;
+    }
   } catch (const SimulationError& error) {
     failure = error.what();
     result.failure = failure;
@@ -246,8 +280,9 @@ RunResult run_case(const Case& c, const RunOptions& options) {
 
   const auto& ev = result.events;
   nlohmann::json summary;
-  summary["status"] = result.completed ? "completed" : "failed";
-  if (!result.completed) summary["failure"] = failure;
+  summary["status"] = result.completed ? "completed" : result.interrupted_by ? "interrupted" : "failed";
+  if (!failure.empty()) summary["failure"] = failure;
+  if (result.interrupted_by) summary["signal"] = result.interrupted_by;
   summary["particles"] = {{"water", figures.water}, {"air", figures.air}, {"tank", figures.tank},
                           {"plate", figures.body}, {"total", result.particles}};
   summary["steps"] = result.steps;

@@ -17,7 +17,8 @@ struct RunOptions {
 
 struct RunResult {
   bool completed = false;
-  std::string failure; // SimulationError message when the run stopped early
+  std::string failure;    // SimulationError message when the run stopped early
+  int interrupted_by = 0; // SIGINT or SIGTERM when the run was asked to stop
   std::uint64_t steps = 0;
   double simulated_time = 0.0;
   double wall_seconds = 0.0;

@@ -83,6 +83,7 @@ void Solver<Dim>::step(double dt) {
   kick_and_drift(dt);
   time_ += dt;
   last_time_step_ = dt;
+  if (step_count_ == 0) initial_time_step_ = dt;
   ++step_count_;
   check_state();
 }
@@ -332,14 +333,25 @@ template <int Dim>
 void Solver<Dim>::check_state() const {
   const auto& f = scene_.fluid;
   const std::size_t n = f.size();
-  std::size_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  // The first offending particle (lowest index) for each check, so the report is thread-independent.
+  std::size_t first_non_finite = n, first_outside = n, first_density = n;
+#pragma omp parallel for schedule(static) reduction(min : first_non_finite, first_outside, first_density)
   for (std::size_t a = 0; a < n; ++a) {
-    bool good = std::isfinite(f.density[a]) && f.density[a] > 0.0 && fluid_grid_.contains(f.position[a]);
-    for (int d = 0; d < Dim; ++d) good = good && std::isfinite(f.velocity[a][d]);
-    if (!good) first_bad = std::min(first_bad, a);
+    bool finite = std::isfinite(f.density[a]);
+    for (int d = 0; d < Dim; ++d)
+      finite = finite && std::isfinite(f.velocity[a][d]) && std::isfinite(f.position[a][d]);
+    const double ratio = f.density[a] / scene_.phase_of(f.phase[a]).rest_density;
+    if (!finite) first_non_finite = std::min(first_non_finite, a);
+    else if (!fluid_grid_.contains(f.position[a])) first_outside = std::min(first_outside, a);
+    else if (ratio < 0.5 || ratio > 2.0) first_density = std::min(first_density, a);
   }
-  if (first_bad < n) fail_particle(first_bad, "has a non-finite or non-positive field, or left the domain");
+  if (first_non_finite < n) fail_particle(first_non_finite, "has a non-finite position, velocity or density");
+  if (first_outside < n) fail_particle(first_outside, "left the domain");
+  if (first_density < n) fail_particle(first_density, "has a density outside [0.5, 2] rho_0");
+  if (step_count_ > 0 && initial_time_step_ > 0.0 && last_time_step_ < 1e-4 * initial_time_step_)
+    throw SimulationError(fmt::format("t = {:.6g} s, step {}: the time step collapsed to {:.3g} s "
+                                      "(initial {:.3g} s): accelerations are diverging",
+                                      time_, step_count_, last_time_step_, initial_time_step_));
 }
 
 template <int Dim>

@@ -83,6 +83,7 @@ private:
   double max_sound_speed_ = 0.0;
   double time_ = 0.0;
   double last_time_step_ = 0.0;
+  double initial_time_step_ = 0.0;
   std::uint64_t step_count_ = 0;
 };
 
