@@ -29,7 +29,8 @@ TEST(Plate, FreeFallInEmptyTankIsExact) {
   const Case c = test::make_case(empty_tank, {"resolution.dp=0.01", "time.settle=0"});
   Solver<2> solver(build_scene(c), solver_settings(c));
   const double y0 = solver.scene().bodies[0].position[1];
-  while (solver.time() < 0.1 - 1e-12) solver.step(std::min(solver.next_time_step(), 0.1 - solver.time()));
+  while (solver.time() < 0.1 - 1e-12)
+    solver.step(std::min(solver.next_time_step(), 0.1 - solver.time()));
   const auto& plate = solver.scene().bodies[0];
   const double t = solver.time(), g = c.gravity;
   EXPECT_NEAR(plate.velocity[1], -g * t, 1e-6 * g * t);
@@ -41,10 +42,12 @@ TEST(Plate, HeldDuringSettlingThenReleased) {
   const Case c = test::make_case(empty_tank, {"resolution.dp=0.02", "time.settle=0.05"});
   Solver<2> solver(build_scene(c), solver_settings(c));
   const double y0 = solver.scene().bodies[0].position[1];
-  while (solver.time() < -1e-9) solver.step(std::min(solver.next_time_step(), -solver.time()));
+  while (solver.time() < -1e-9)
+    solver.step(std::min(solver.next_time_step(), -solver.time()));
   EXPECT_EQ(solver.scene().bodies[0].position[1], y0);
   EXPECT_EQ(solver.scene().bodies[0].velocity[1], 0.0);
-  while (solver.time() < 0.05 - 1e-12) solver.step(std::min(solver.next_time_step(), 0.05 - solver.time()));
+  while (solver.time() < 0.05 - 1e-12)
+    solver.step(std::min(solver.next_time_step(), 0.05 - solver.time()));
   EXPECT_NEAR(solver.scene().bodies[0].velocity[1], -c.gravity * solver.time(), 1e-9);
 }
 
@@ -65,7 +68,8 @@ enabled = false
 [physics]
 gravity = 0.0
 water_sound_speed = 14.0
-)", {"resolution.dp=0.01", "time.settle=0"});
+)",
+                                 {"resolution.dp=0.01", "time.settle=0"});
   Scene<2> scene = build_scene(c);
   const Vec2 direction = GetParam();
   scene.fluid.add(Vec2{0.0, 0.1} + 0.05 * direction, Phase::water, 1000.0);

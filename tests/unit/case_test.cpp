@@ -38,7 +38,8 @@ TEST(Case, DerivedDefaultsOfTheSpec) {
 }
 
 TEST(Case, DerivedValuesFollowOverridesUnlessExplicit) {
-  const Case c = load_case_from_string(p45, "test.toml", {"plate.drop_height=0.2", "plate.width=0.15"});
+  const Case c =
+      load_case_from_string(p45, "test.toml", {"plate.drop_height=0.2", "plate.width=0.15"});
   EXPECT_NEAR(c.water_sound_speed, 10 * std::sqrt(2 * 9.81 * 0.2), 1e-12); // 19.8 m/s
   EXPECT_DOUBLE_EQ(c.tank_width, 1.0);
   const Case d = load_case_from_string(p45, "test.toml",
@@ -49,7 +50,8 @@ TEST(Case, DerivedValuesFollowOverridesUnlessExplicit) {
 }
 
 TEST(Case, ResolvedCaseRoundTripsExactly) {
-  const Case c = load_case_from_string(p45, "test.toml", {"resolution.dp=0.0033", "air.enabled=false"});
+  const Case c =
+      load_case_from_string(p45, "test.toml", {"resolution.dp=0.0033", "air.enabled=false"});
   const Case again = load_case_from_string(resolved_case_toml(c), "resolved.toml");
   EXPECT_EQ(resolved_case_toml(again), resolved_case_toml(c));
   EXPECT_EQ(again.dp, 0.0033);
@@ -78,7 +80,8 @@ TEST(Case, WrongTypeIsRefused) {
 TEST(Case, OutOfRangeAndInconsistentValuesAreRefused) {
   EXPECT_NE(error_of(p45, {"resolution.dp=0"}).find("resolution.dp"), std::string::npos);
   EXPECT_NE(error_of(p45, {"resolution.dp=-0.01"}).find("resolution.dp"), std::string::npos);
-  EXPECT_NE(error_of(p45, {"plate.drop_height=-0.05"}).find("plate.drop_height"), std::string::npos);
+  EXPECT_NE(error_of(p45, {"plate.drop_height=-0.05"}).find("plate.drop_height"),
+            std::string::npos);
   EXPECT_NE(error_of(p45, {"tank.width=0.4"}).find("does not fit"), std::string::npos);
   EXPECT_NE(error_of(p45, {"tank.lid_height=-0.1"}).find("tank.lid_height"), std::string::npos);
   EXPECT_NE(error_of(p45, {"plate.drop_height=0.6"}).find("above the lid"), std::string::npos);
@@ -88,7 +91,8 @@ TEST(Case, OutOfRangeAndInconsistentValuesAreRefused) {
 }
 
 TEST(Case, BadOverridesAreRefused) {
-  EXPECT_NE(error_of(p45, {"plate.wdth=0.3"}).find("did you mean 'plate.width'"), std::string::npos);
+  EXPECT_NE(error_of(p45, {"plate.wdth=0.3"}).find("did you mean 'plate.width'"),
+            std::string::npos);
   EXPECT_NE(error_of(p45, {"plate.width=abc"}).find("is not a number"), std::string::npos);
   EXPECT_NE(error_of(p45, {"plate.width"}).find("key=value"), std::string::npos);
 }

@@ -1,5 +1,5 @@
-// Conservation: a free patch of water and air keeps sum m v to round-off (pair terms antisymmetric),
-// and every fluid-solid pair force has its exact reaction on the solid particle.
+// Conservation: a free patch of water and air keeps sum m v to round-off (pair terms
+// antisymmetric), and every fluid-solid pair force has its exact reaction on the solid particle.
 #include "slamsph/solver/solver.hpp"
 #include "test_support.hpp"
 
@@ -12,7 +12,8 @@ using namespace slamsph;
 namespace {
 
 Scene<2> free_patch() {
-  Case c = test::make_case("[plate]\nenabled = false\n[tank]\nwidth = 1.0\n", {"resolution.dp=0.01"});
+  Case c =
+      test::make_case("[plate]\nenabled = false\n[tank]\nwidth = 1.0\n", {"resolution.dp=0.01"});
   Scene<2> scene;
   scene.phases = phase_constants<2>(c);
   scene.domain_lower = {-1.0, -1.0};
@@ -34,7 +35,8 @@ Vec2 momentum(const Scene<2>& scene) {
   Vec2 p{};
   for (std::size_t a = 0; a < scene.fluid.size(); ++a)
     p += scene.phase_of(scene.fluid.phase[a]).particle_mass * scene.fluid.velocity[a];
-  for (const auto& body : scene.bodies) p += body.mass * body.velocity;
+  for (const auto& body : scene.bodies)
+    p += body.mass * body.velocity;
   return p;
 }
 
@@ -59,7 +61,8 @@ TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
   Solver<2> solver(free_patch(), settings);
   const Vec2 before = momentum(solver.scene());
   const double scale = momentum_scale(solver.scene());
-  for (int n = 0; n < 200; ++n) solver.step(solver.next_time_step());
+  for (int n = 0; n < 200; ++n)
+    solver.step(solver.next_time_step());
   const Vec2 after = momentum(solver.scene());
   EXPECT_LT(norm(after - before), 1e-12 * scale) << "scale " << scale;
   // and the patch really moved: the test is not vacuous
@@ -86,11 +89,13 @@ mass = 27.7
 drop_height = 0.005
 [physics]
 water_sound_speed = 14.0
-)", {"resolution.dp=0.01"});
+)",
+                                 {"resolution.dp=0.01"});
   Scene<2> scene = build_scene(c);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);
-  for (auto& v : scene.fluid.velocity) v = {jitter(rng), jitter(rng)};
+  for (auto& v : scene.fluid.velocity)
+    v = {jitter(rng), jitter(rng)};
   scene.bodies[0].velocity = {0.0, -1.0};
   SolverSettings<2> settings = solver_settings(c);
   settings.start_time = 0.0; // released: the plate moves
@@ -104,7 +109,8 @@ water_sound_speed = 14.0
     fluid_rate += m * (s.fluid.acceleration[a] - settings.gravity);
     scale += m * norm(s.fluid.acceleration[a] - settings.gravity);
   }
-  for (std::size_t k = 0; k < s.solids.size(); ++k) reaction += s.solids.force[k];
+  for (std::size_t k = 0; k < s.solids.size(); ++k)
+    reaction += s.solids.force[k];
   EXPECT_GT(scale, 1.0);
   EXPECT_LT(norm(fluid_rate + reaction), 1e-10 * scale);
 }

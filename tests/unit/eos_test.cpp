@@ -41,7 +41,8 @@ TEST(Eos, InternalEnergyIsConsistentWithPressure) {
   for (const auto& phase : {water, air}) {
     EXPECT_NEAR(tait_internal_energy(phase, phase.rest_density), 0.0, 1e-12);
     const double rho = 1.01 * phase.rest_density, d = 1e-6 * rho;
-    const double du = (tait_internal_energy(phase, rho + d) - tait_internal_energy(phase, rho - d)) / (2 * d);
+    const double du =
+        (tait_internal_energy(phase, rho + d) - tait_internal_energy(phase, rho - d)) / (2 * d);
     const double expected = tait_pressure(phase, rho) / (rho * rho);
     EXPECT_NEAR(du, expected, 1e-5 * std::abs(expected));
   }

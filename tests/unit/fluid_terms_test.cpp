@@ -24,7 +24,8 @@ TEST(FluidTerms, LikePhaseViscosityIsMonaghanSignalVelocityForm) {
   const double alpha = 0.5, h = 0.00495, c = 14.0;
   const double nu = alpha * h * c / 8.0;
   const double rho_a = 1001.0, rho_b = 1003.0, r = 0.004, v_dot_x = -0.002;
-  const double pi_ab = viscosity_term(like_phase_viscosity_ratio(nu, nu, rho_a, rho_b), v_dot_x, r, h);
+  const double pi_ab =
+      viscosity_term(like_phase_viscosity_ratio(nu, nu, rho_a, rho_b), v_dot_x, r, h);
   EXPECT_NEAR(pi_ab, -alpha * c * (v_dot_x / r) / (0.5 * (rho_a + rho_b)), 1e-15);
 }
 

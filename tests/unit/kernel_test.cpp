@@ -27,11 +27,13 @@ double radial_integral(const WendlandC2<Dim>& kernel) {
 } // namespace
 
 TEST(Kernel, Wendland2DIntegratesToOne) {
-  for (double h : {0.00495, 0.015, 1.0}) EXPECT_NEAR(radial_integral(WendlandC2<2>(h)), 1.0, 1e-9);
+  for (double h : {0.00495, 0.015, 1.0})
+    EXPECT_NEAR(radial_integral(WendlandC2<2>(h)), 1.0, 1e-9);
 }
 
 TEST(Kernel, Wendland3DIntegratesToOne) {
-  for (double h : {0.00495, 0.3}) EXPECT_NEAR(radial_integral(WendlandC2<3>(h)), 1.0, 1e-9);
+  for (double h : {0.00495, 0.3})
+    EXPECT_NEAR(radial_integral(WendlandC2<3>(h)), 1.0, 1e-9);
 }
 
 TEST(Kernel, ValueAndGradientVanishAtSupportRadius) {
@@ -75,7 +77,8 @@ TEST(Kernel, LatticeSumsAtOnePointFiveDp) {
   const auto [w_node, grad_node] = sums({0.0, 0.0});
   EXPECT_LT(norm(grad_node) * h, 1e-3);
   EXPECT_NEAR(w_node, 1.0, 1e-2);
-  for (Vec2 x_a : {Vec2{0.3 * dp, 0.17 * dp}, Vec2{0.5 * dp, 0.5 * dp}}) EXPECT_NEAR(sums(x_a).first, 1.0, 2e-2);
+  for (Vec2 x_a : {Vec2{0.3 * dp, 0.17 * dp}, Vec2{0.5 * dp, 0.5 * dp}})
+    EXPECT_NEAR(sums(x_a).first, 1.0, 2e-2);
 }
 
 TEST(Kernel, BoundaryForceShapeIsPaperEquationTwo) {

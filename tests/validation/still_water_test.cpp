@@ -25,9 +25,11 @@ water_sound_speed = 14.0
 settle = 1.0
 damping_time = 0.5
 end = 0.0
-)", "still_water.toml", {"resolution.dp=0.02"});
+)",
+                                       "still_water.toml", {"resolution.dp=0.02"});
   Solver<2> solver(build_scene(c), solver_settings(c));
-  while (solver.time() < -1e-12) solver.step(std::min(solver.next_time_step(), -solver.time()));
+  while (solver.time() < -1e-12)
+    solver.step(std::min(solver.next_time_step(), -solver.time()));
 
   const Scene<2>& scene = solver.scene();
   const double rho_g = c.water_density * c.gravity;
@@ -38,7 +40,8 @@ end = 0.0
   }
   // Vertical force of the water on the tank = its weight (per metre of span), within 5 %.
   double tank_force = 0.0;
-  for (std::size_t k = 0; k < scene.solids.size(); ++k) tank_force += scene.solids.force[k][1];
+  for (std::size_t k = 0; k < scene.solids.size(); ++k)
+    tank_force += scene.solids.force[k][1];
   const double weight = scene.count(Phase::water) * scene.phases[0].particle_mass * c.gravity;
   EXPECT_NEAR(-tank_force, weight, 0.05 * weight);
   EXPECT_EQ(read_fluid(scene).penetrations, 0u);

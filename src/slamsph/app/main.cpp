@@ -18,8 +18,8 @@ constexpr int exit_simulation_failed = 3;
 int run_command(const std::string& case_file, const std::vector<std::string>& overrides,
                 const std::string& out_dir, bool quiet, bool force) {
   const slamsph::Case c = slamsph::load_case(case_file, overrides);
-  const std::filesystem::path folder = out_dir.empty() ? std::filesystem::path(c.output_directory)
-                                                       : std::filesystem::path(out_dir);
+  const std::filesystem::path folder =
+      out_dir.empty() ? std::filesystem::path(c.output_directory) : std::filesystem::path(out_dir);
   if (!force && (std::filesystem::exists(folder / "summary.json") ||
                  std::filesystem::exists(folder / "timeseries.csv")))
     throw slamsph::CaseError(fmt::format("{}: the folder holds another run; use --force to "
@@ -33,7 +33,8 @@ int run_command(const std::string& case_file, const std::vector<std::string>& ov
   const slamsph::RunResult result = slamsph::run_case(c, options);
   if (result.interrupted_by != 0) {
     std::fprintf(stderr, "slamsph: interrupted by signal %d at t = %.6g s; outputs flushed in %s\n",
-                 result.interrupted_by, result.simulated_time, result.output_directory.string().c_str());
+                 result.interrupted_by, result.simulated_time,
+                 result.output_directory.string().c_str());
     return 128 + result.interrupted_by;
   }
   if (!result.completed) {
@@ -45,14 +46,16 @@ int run_command(const std::string& case_file, const std::vector<std::string>& ov
   const auto& ev = result.events;
   std::printf("done: %llu steps in %.1f s (%.3g particle-steps/s)\n",
               static_cast<unsigned long long>(result.steps), result.wall_seconds,
-              result.wall_seconds > 0 ? result.particles * static_cast<double>(result.steps) / result.wall_seconds
-                                      : 0.0);
+              result.wall_seconds > 0
+                  ? result.particles * static_cast<double>(result.steps) / result.wall_seconds
+                  : 0.0);
   if (ev.touchdown_speed.seen)
-    std::printf("touch-down speed %.4g m/s at t = %.4g s (gap %.4g m); peak acceleration %.4g m/s^2 "
-                "(%.3g g) at t = %.4g s\n",
-                ev.touchdown_speed.value, ev.touchdown_speed.time, ev.touchdown_gap,
-                ev.peak_acceleration.value, ev.peak_acceleration.value / c.gravity,
-                ev.peak_acceleration.time);
+    std::printf(
+        "touch-down speed %.4g m/s at t = %.4g s (gap %.4g m); peak acceleration %.4g m/s^2 "
+        "(%.3g g) at t = %.4g s\n",
+        ev.touchdown_speed.value, ev.touchdown_speed.time, ev.touchdown_gap,
+        ev.peak_acceleration.value, ev.peak_acceleration.value / c.gravity,
+        ev.peak_acceleration.time);
   if (ev.max_penetrations > 0)
     std::printf("warning: up to %zu fluid particles were found past a wall or inside the plate\n",
                 ev.max_penetrations);
@@ -66,7 +69,8 @@ int main(int argc, char** argv) {
   CLI::App app{"slamsph: air-water-plate SPH for water impact with trapped air"};
   app.require_subcommand(1);
   int threads = 0;
-  app.add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  app.add_option("--threads", threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
 
   std::string case_file, out_dir;
   std::vector<std::string> overrides;
@@ -75,7 +79,8 @@ int main(int argc, char** argv) {
   run->add_option("case", case_file, "Case file (TOML)")->required();
   run->add_option("--out", out_dir, "Run folder (default: output.directory of the case)");
   run->add_option("--set", overrides, "Override a key: --set dotted.key=value (repeatable)");
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
   run->add_flag("--quiet", quiet, "No progress output");
   run->add_flag("--force", force, "Overwrite a run folder that holds another run");
 

@@ -14,15 +14,15 @@ namespace slamsph {
 template <int Dim>
 struct RigidBody {
   std::string name;
-  double mass = 0.0;           // M [kg/m]
-  Vec<Dim> position{};         // reference point (centre of the particle rectangle) [m]
-  Vec<Dim> velocity{};         // V^n
+  double mass = 0.0;             // M [kg/m]
+  Vec<Dim> position{};           // reference point (centre of the particle rectangle) [m]
+  Vec<Dim> velocity{};           // V^n
   Vec<Dim> velocity_predicted{}; // V* = V^n + dt/2 A^{n-1/2}
-  Vec<Dim> acceleration{};     // A^{n+1/2} of the last step (dV/dt)
-  Vec<Dim> fluid_force{};      // sum of particle reactions of the last step [N/m]
-  Vec<Dim> free_axes{};        // 1 where the body may move, 0 where constrained
-  bool held = false;           // held in place (settling stage, or a fixed body)
-  Vec<Dim> local_lower{};      // bounding box of its particles, relative to `position`
+  Vec<Dim> acceleration{};       // A^{n+1/2} of the last step (dV/dt)
+  Vec<Dim> fluid_force{};        // sum of particle reactions of the last step [N/m]
+  Vec<Dim> free_axes{};          // 1 where the body may move, 0 where constrained
+  bool held = false;             // held in place (settling stage, or a fixed body)
+  Vec<Dim> local_lower{};        // bounding box of its particles, relative to `position`
   Vec<Dim> local_upper{};
   double column_spacing = 0.0; // spacing of particle columns (for strip-force probes)
 
@@ -32,7 +32,8 @@ struct RigidBody {
   // dX/dt = V, M dV/dt = sum_k F_k + M g, restricted to the free axes (paper eqs. 11-12)
   Vec<Dim> acceleration_from(const Vec<Dim>& force, const Vec<Dim>& gravity) const {
     Vec<Dim> a = force * (1.0 / mass) + gravity;
-    for (int d = 0; d < Dim; ++d) a[d] *= free_axes[d];
+    for (int d = 0; d < Dim; ++d)
+      a[d] *= free_axes[d];
     return a;
   }
 };

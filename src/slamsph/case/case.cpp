@@ -26,23 +26,35 @@ std::string node_location(const std::string& source, const toml::node& node) {
 
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
-  case toml::node_type::string: return "a string";
-  case toml::node_type::integer: return "an integer";
-  case toml::node_type::floating_point: return "a number";
-  case toml::node_type::boolean: return "a boolean";
-  case toml::node_type::array: return "an array";
-  case toml::node_type::table: return "a table";
-  default: return "a date/time";
+  case toml::node_type::string:
+    return "a string";
+  case toml::node_type::integer:
+    return "an integer";
+  case toml::node_type::floating_point:
+    return "a number";
+  case toml::node_type::boolean:
+    return "a boolean";
+  case toml::node_type::array:
+    return "an array";
+  case toml::node_type::table:
+    return "a table";
+  default:
+    return "a date/time";
   }
 }
 
 const char* expected_text(const KeyBinding& binding) {
   switch (binding.index()) {
-  case 0: return "a number";
-  case 1: return "an integer";
-  case 2: return "a boolean (true/false)";
-  case 3: return "a string";
-  default: return "an array of numbers";
+  case 0:
+    return "a number";
+  case 1:
+    return "an integer";
+  case 2:
+    return "a boolean (true/false)";
+  case 3:
+    return "a string";
+  default:
+    return "an array of numbers";
   }
 }
 
@@ -60,8 +72,8 @@ void assign(Case& c, const KeySpec& spec, const toml::node& node, const std::str
   };
   auto finite = [&](double v) {
     if (!std::isfinite(v))
-      throw CaseError(fmt::format("{}: key '{}' must be a finite number, got {}", where, spec.name,
-                                  v));
+      throw CaseError(
+          fmt::format("{}: key '{}' must be a finite number, got {}", where, spec.name, v));
     return v;
   };
   std::visit(
@@ -87,7 +99,8 @@ void assign(Case& c, const KeySpec& spec, const toml::node& node, const std::str
           if (!spec.choices.empty() &&
               std::find(spec.choices.begin(), spec.choices.end(), *v) == spec.choices.end()) {
             std::string allowed;
-            for (const auto& choice : spec.choices) allowed += (allowed.empty() ? "" : ", ") + choice;
+            for (const auto& choice : spec.choices)
+              allowed += (allowed.empty() ? "" : ", ") + choice;
             throw CaseError(fmt::format("{}: key '{}' must be one of: {}; got '{}'", where,
                                         spec.name, allowed, *v));
           }
@@ -112,7 +125,8 @@ void assign(Case& c, const KeySpec& spec, const toml::node& node, const std::str
 void load_table(Case& c, const toml::table& table, const std::string& prefix,
                 const std::string& source, int depth) {
   for (const auto& [key, node] : table) {
-    const std::string dotted = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    const std::string dotted =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     const std::string where = node_location(source, node);
     if (const toml::table* sub = node.as_table()) {
       if (depth + 1 >= max_table_depth)
@@ -146,8 +160,8 @@ void apply_override(Case& c, const std::string& text) {
   const std::string where = fmt::format("--set {}", text);
   const KeySpec* spec = find_key(key);
   if (!spec)
-    throw CaseError(fmt::format("{}: unknown key '{}' (did you mean '{}'?)", where, key,
-                                nearest_key(key)));
+    throw CaseError(
+        fmt::format("{}: unknown key '{}' (did you mean '{}'?)", where, key, nearest_key(key)));
   if (value.empty()) throw CaseError(fmt::format("{}: no value given for '{}'", where, key));
   toml::table parsed;
   try {
@@ -174,7 +188,8 @@ Case load_parsed(const std::string& text, const std::string& source_name,
                                 begin.column, error.description()));
   }
   load_table(c, table, "", source_name, 0);
-  for (const auto& text_override : overrides) apply_override(c, text_override);
+  for (const auto& text_override : overrides)
+    apply_override(c, text_override);
   c.source_file = source_name;
   resolve_and_validate(c);
   return c;
@@ -228,7 +243,9 @@ private:
   const Case& case_;
 };
 
-bool is_set(const Case& c, const char* key) { return c.explicit_keys.count(key) > 0; }
+bool is_set(const Case& c, const char* key) {
+  return c.explicit_keys.count(key) > 0;
+}
 
 } // namespace
 
@@ -236,8 +253,9 @@ void resolve_and_validate(Case& c) {
   const Validator v(c);
 
   // Inputs first, so that derived values are computed from valid numbers.
-  if (c.name.empty() || c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                 "0123456789_.-") != std::string::npos ||
+  if (c.name.empty() ||
+      c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                               "0123456789_.-") != std::string::npos ||
       c.name[0] == '.')
     v.fail("case.name", "must be a non-empty name of letters, digits, '_', '-' and '.'");
   v.within("resolution.dp", c.dp, 1e-5, 1.0);
@@ -265,8 +283,10 @@ void resolve_and_validate(Case& c) {
   v.within("output.interval", c.output_interval, 1e-9, 1e3);
   v.within("output.snapshot_interval", c.snapshot_interval, 0.0, 1e3);
 
-  if (c.water_enabled) v.positive("water.depth", c.water_depth);
-  else v.non_negative("water.depth", c.water_depth);
+  if (c.water_enabled)
+    v.positive("water.depth", c.water_depth);
+  else
+    v.non_negative("water.depth", c.water_depth);
 
   if (c.plate_enabled) {
     v.positive("plate.width", c.plate_width);
@@ -288,8 +308,8 @@ void resolve_and_validate(Case& c) {
   if (!is_set(c, "water.width")) c.water_width = c.tank_width;
   if (c.water_enabled) v.positive("water.width", c.water_width);
   if (c.water_width > c.tank_width + 1e-12)
-    v.fail("water.width", fmt::format("({} m) is wider than the tank ({} m)", c.water_width,
-                                      c.tank_width));
+    v.fail("water.width",
+           fmt::format("({} m) is wider than the tank ({} m)", c.water_width, c.tank_width));
   if (!is_set(c, "physics.water_sound_speed")) {
     const double fall_height = c.plate_enabled ? c.plate_drop_height : c.water_depth;
     c.water_sound_speed = 10.0 * std::sqrt(2.0 * c.gravity * fall_height);
@@ -363,7 +383,8 @@ std::string resolved_case_toml(const Case& c) {
           using T = std::remove_cvref_t<decltype(c.*member)>;
           if constexpr (std::is_same_v<T, std::vector<double>>) {
             toml::array array;
-            for (double x : c.*member) array.push_back(x);
+            for (double x : c.*member)
+              array.push_back(x);
             table.insert(key, array);
           } else if constexpr (std::is_same_v<T, int>) {
             table.insert(key, static_cast<int64_t>(c.*member));

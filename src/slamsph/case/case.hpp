@@ -25,28 +25,29 @@ struct Case {
   double h_over_dp = 1.5; // smoothing length / dp [-]
 
   // [tank] (inner dimensions; the tank is centred on x = 0, its inner bottom face is y = 0)
-  double tank_width = 0.0;          // [m], derived: max(4 B, 1.0) with a plate
-  double tank_lid_height = 0.5;     // lid height above still water [m]
-  bool tank_lid = true;             // closed box
-  int tank_layers = 3;              // boundary-particle layers
+  double tank_width = 0.0;           // [m], derived: max(4 B, 1.0) with a plate
+  double tank_lid_height = 0.5;      // lid height above still water [m]
+  bool tank_lid = true;              // closed box
+  int tank_layers = 3;               // boundary-particle layers
   double boundary_spacing_ratio = 3; // dp / delta_b
-  double wall_layer_offset = 0.5;   // innermost layer lies this many dp outside the fluid region
+  double wall_layer_offset = 0.5;    // innermost layer lies this many dp outside the fluid region
 
   // [water]
   bool water_enabled = true;
-  double water_depth = 0.6;  // still-water level [m]
-  double water_width = 0.0;  // [m], derived: the tank width; the block starts at the left wall
+  double water_depth = 0.6; // still-water level [m]
+  double water_width = 0.0; // [m], derived: the tank width; the block starts at the left wall
 
   // [air]
   bool air_enabled = true;
-  double air_clearance = 2.2; // air lattice points closer than this many dp to a solid are removed (§5.2)
+  double air_clearance =
+      2.2; // air lattice points closer than this many dp to a solid are removed (§5.2)
 
   // [plate]
   bool plate_enabled = true;
-  double plate_width = 0.45;        // B [m]
-  double plate_thickness = 0.0176;  // t [m]
-  double plate_mass = 62.5;         // M [kg/m]
-  double plate_drop_height = 0.1;   // plate bottom above still water at release [m]
+  double plate_width = 0.45;             // B [m]
+  double plate_thickness = 0.0176;       // t [m]
+  double plate_mass = 62.5;              // M [kg/m]
+  double plate_drop_height = 0.1;        // plate bottom above still water at release [m]
   std::string plate_motion = "vertical"; // vertical | fixed
 
   // [physics]
@@ -55,21 +56,21 @@ struct Case {
   double air_density = 1.29;
   double water_gamma = 7.0;
   double air_gamma = 1.4;
-  double water_sound_speed = 0.0;        // c_W [m/s], derived: 10 x free-fall speed
-  std::string sound_speed_rule = "ln";   // c_f = 1 + 2 log(rho_W / rho_A): ln | log10
-  double air_sound_speed_factor = 0.0;   // c_f [-], derived from the rule
-  double alpha = 0.5;                    // artificial-viscosity coefficient
-  double epsilon = 0.08;                 // interface-term coefficient
-  std::string viscosity = "all";         // all | approaching
-  double boundary_coefficient = 0.02;    // B_ak = coefficient c_a^2 / (m_a + m_k)
-  double r_min_over_h = 1e-3;            // guard on the 1/r of the boundary force
+  double water_sound_speed = 0.0;      // c_W [m/s], derived: 10 x free-fall speed
+  std::string sound_speed_rule = "ln"; // c_f = 1 + 2 log(rho_W / rho_A): ln | log10
+  double air_sound_speed_factor = 0.0; // c_f [-], derived from the rule
+  double alpha = 0.5;                  // artificial-viscosity coefficient
+  double epsilon = 0.08;               // interface-term coefficient
+  std::string viscosity = "all";       // all | approaching
+  double boundary_coefficient = 0.02;  // B_ak = coefficient c_a^2 / (m_a + m_k)
+  double r_min_over_h = 1e-3;          // guard on the 1/r of the boundary force
 
   // [time]
-  double settle_time = 0.2;    // plate held, fluid relaxes; t runs from -settle_time to 0
-  double damping_time = 0.1;   // velocity damping during the first part of settling [s]
-  double damping_rate = 50.0;  // [1/s]
-  double end_time = 0.25;      // simulated time after release [s]
-  double cfl = 0.5;            // dt = cfl min(h / c)
+  double settle_time = 0.2;          // plate held, fluid relaxes; t runs from -settle_time to 0
+  double damping_time = 0.1;         // velocity damping during the first part of settling [s]
+  double damping_rate = 50.0;        // [1/s]
+  double end_time = 0.25;            // simulated time after release [s]
+  double cfl = 0.5;                  // dt = cfl min(h / c)
   double acceleration_factor = 0.25; // dt <= factor sqrt(h / max|a|)
 
   // [output]

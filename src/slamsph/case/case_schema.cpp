@@ -9,7 +9,8 @@ namespace {
 
 const std::vector<KeySpec>& schema_table() {
   static const std::vector<KeySpec> table = {
-      {"case.name", &Case::name, "-", "Run name; the default output folder is runs/<name>.", nullptr},
+      {"case.name", &Case::name, "-", "Run name; the default output folder is runs/<name>.",
+       nullptr},
       {"resolution.dp", &Case::dp, "m", "Fluid particle spacing dp.", nullptr},
       {"resolution.h_over_dp", &Case::h_over_dp, "-", "Smoothing length h / dp (method.md A2).",
        nullptr},
@@ -18,7 +19,8 @@ const std::vector<KeySpec>& schema_table() {
       {"tank.lid_height", &Case::tank_lid_height, "m",
        "Height of the lid (tank top) above still water; inner height = water.depth + this.",
        nullptr},
-      {"tank.lid", &Case::tank_lid, "-", "Close the tank with a lid of boundary particles.", nullptr},
+      {"tank.lid", &Case::tank_lid, "-", "Close the tank with a lid of boundary particles.",
+       nullptr},
       {"tank.layers", &Case::tank_layers, "-", "Number of boundary-particle layers in the walls.",
        nullptr},
       {"tank.boundary_spacing_ratio", &Case::boundary_spacing_ratio, "-",
@@ -29,8 +31,8 @@ const std::vector<KeySpec>& schema_table() {
        "0.5 dp inside the region, so about 1 dp from the layer; method.md A12).",
        nullptr},
       {"water.enabled", &Case::water_enabled, "-", "Fill the water block.", nullptr},
-      {"water.depth", &Case::water_depth, "m", "Still-water depth (block height) from the tank bottom.",
-       nullptr},
+      {"water.depth", &Case::water_depth, "m",
+       "Still-water depth (block height) from the tank bottom.", nullptr},
       {"water.width", &Case::water_width, "m", "Width of the water block, from the left wall.",
        "tank.width"},
       {"air.enabled", &Case::air_enabled, "-",
@@ -47,9 +49,13 @@ const std::vector<KeySpec>& schema_table() {
       {"plate.mass", &Case::plate_mass, "kg/m", "Plate mass M per metre of span.", nullptr},
       {"plate.drop_height", &Case::plate_drop_height, "m",
        "Height of the plate bottom above still water at release.", nullptr},
-      {"plate.motion", &Case::plate_motion, "-",
-       "vertical: translates vertically under fluid force and gravity (method.md A18); fixed: held.",
-       nullptr, {"vertical", "fixed"}},
+      {"plate.motion",
+       &Case::plate_motion,
+       "-",
+       "vertical: translates vertically under fluid force and gravity (method.md A18); fixed: "
+       "held.",
+       nullptr,
+       {"vertical", "fixed"}},
       {"physics.gravity", &Case::gravity, "m/s^2", "Gravitational acceleration (acts along -y).",
        nullptr},
       {"physics.water_density", &Case::water_density, "kg/m^3", "Rest density of water.", nullptr},
@@ -58,16 +64,23 @@ const std::vector<KeySpec>& schema_table() {
       {"physics.air_gamma", &Case::air_gamma, "-", "Tait exponent of air.", nullptr},
       {"physics.water_sound_speed", &Case::water_sound_speed, "m/s", "Numerical sound speed c_W.",
        "10 sqrt(2 g plate.drop_height) with a plate, else 10 sqrt(2 g water.depth)"},
-      {"physics.sound_speed_rule", &Case::sound_speed_rule, "-",
-       "Logarithm in c_f = 1 + 2 log(rho_W/rho_A) (method.md A3).", nullptr, {"ln", "log10"}},
+      {"physics.sound_speed_rule",
+       &Case::sound_speed_rule,
+       "-",
+       "Logarithm in c_f = 1 + 2 log(rho_W/rho_A) (method.md A3).",
+       nullptr,
+       {"ln", "log10"}},
       {"physics.air_sound_speed_factor", &Case::air_sound_speed_factor, "-", "c_f = c_A / c_W.",
        "from physics.sound_speed_rule"},
       {"physics.alpha", &Case::alpha, "-", "Artificial-viscosity coefficient alpha.", nullptr},
       {"physics.epsilon", &Case::epsilon, "-", "Interface-term coefficient epsilon (MR2012).",
        nullptr},
-      {"physics.viscosity", &Case::viscosity, "-",
+      {"physics.viscosity",
+       &Case::viscosity,
+       "-",
        "all: viscosity on every pair; approaching: only where v_ab . x_ab < 0 (method.md A5).",
-       nullptr, {"all", "approaching"}},
+       nullptr,
+       {"all", "approaching"}},
       {"physics.boundary_coefficient", &Case::boundary_coefficient, "-",
        "Boundary-force strength: B_ak = coefficient c_a^2 / (m_a + m_k) (paper eq. 9).", nullptr},
       {"physics.r_min_over_h", &Case::r_min_over_h, "-",
@@ -98,7 +111,8 @@ const std::vector<KeySpec>& schema_table() {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     std::size_t diagonal = row[0];
     row[0] = i;
@@ -113,7 +127,9 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 } // namespace
 
-std::span<const KeySpec> case_schema() { return schema_table(); }
+std::span<const KeySpec> case_schema() {
+  return schema_table();
+}
 
 const KeySpec* find_key(const std::string& dotted_name) {
   for (const auto& spec : schema_table())

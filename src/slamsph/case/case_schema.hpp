@@ -15,9 +15,9 @@ using KeyBinding = std::variant<double Case::*, int Case::*, bool Case::*, std::
                                 std::vector<double> Case::*>;
 
 struct KeySpec {
-  const char* name;    // dotted, e.g. "plate.drop_height"
+  const char* name; // dotted, e.g. "plate.drop_height"
   KeyBinding member;
-  const char* unit;    // SI unit, "-" when dimensionless
+  const char* unit; // SI unit, "-" when dimensionless
   const char* help;
   const char* derived; // non-null: how the default is derived when the key is not given
   std::vector<std::string> choices{}; // allowed values of a string key

@@ -15,15 +15,18 @@ struct Vec {
   constexpr double operator[](int i) const { return c[static_cast<std::size_t>(i)]; }
 
   constexpr Vec& operator+=(const Vec& o) {
-    for (int i = 0; i < Dim; ++i) (*this)[i] += o[i];
+    for (int i = 0; i < Dim; ++i)
+      (*this)[i] += o[i];
     return *this;
   }
   constexpr Vec& operator-=(const Vec& o) {
-    for (int i = 0; i < Dim; ++i) (*this)[i] -= o[i];
+    for (int i = 0; i < Dim; ++i)
+      (*this)[i] -= o[i];
     return *this;
   }
   constexpr Vec& operator*=(double s) {
-    for (int i = 0; i < Dim; ++i) (*this)[i] *= s;
+    for (int i = 0; i < Dim; ++i)
+      (*this)[i] *= s;
     return *this;
   }
   friend constexpr Vec operator+(Vec a, const Vec& b) { return a += b; }
@@ -37,7 +40,8 @@ struct Vec {
 template <int Dim>
 constexpr double dot(const Vec<Dim>& a, const Vec<Dim>& b) {
   double s = 0.0;
-  for (int i = 0; i < Dim; ++i) s += a[i] * b[i];
+  for (int i = 0; i < Dim; ++i)
+    s += a[i] * b[i];
   return s;
 }
 

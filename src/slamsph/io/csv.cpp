@@ -26,7 +26,8 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path,
   file_ = std::fopen(path.string().c_str(), "w");
   if (!file_) throw std::runtime_error(fmt::format("cannot create {}", path.string()));
   std::string header;
-  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    header += (i ? "," : "") + columns[i];
   header += "\n";
   std::fputs(header.c_str(), file_);
   std::fflush(file_);
@@ -38,10 +39,11 @@ TimeseriesWriter::~TimeseriesWriter() {
 
 void TimeseriesWriter::write_row(const std::vector<double>& values) {
   if (values.size() != columns_)
-    throw std::logic_error(fmt::format("timeseries row has {} values for {} columns", values.size(),
-                                       columns_));
+    throw std::logic_error(
+        fmt::format("timeseries row has {} values for {} columns", values.size(), columns_));
   std::string row;
-  for (std::size_t i = 0; i < values.size(); ++i) row += fmt::format("{}{:.10g}", i ? "," : "", values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    row += fmt::format("{}{:.10g}", i ? "," : "", values[i]);
   row += "\n";
   // One fputs + fflush per row: the file only ever ends in complete rows or one partial row.
   std::fputs(row.c_str(), file_);

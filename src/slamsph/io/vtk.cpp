@@ -16,7 +16,8 @@ struct AppendedData {
   std::string blob;
 
   template <class T>
-  void add(const std::string& type, const std::string& name, int components, const std::vector<T>& values) {
+  void add(const std::string& type, const std::string& name, int components,
+           const std::vector<T>& values) {
     xml += fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
                        "format=\"appended\" offset=\"{}\"/>\n",
                        type, name, components, blob.size());
@@ -80,7 +81,8 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
   out += fmt::format("<Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
                      "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
                      n);
-  out += "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n" + point_data.xml + "</PointData>\n";
+  out +=
+      "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n" + point_data.xml + "</PointData>\n";
   out += "<Points>\n" + points_xml + "</Points>\n";
   out += "<Verts>\n" + rest.xml + "</Verts>\n";
   out += "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
@@ -94,7 +96,8 @@ void PvdCollection::add(double time, const std::string& relative_file) {
   std::string out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
                     "byte_order=\"LittleEndian\">\n<Collection>\n";
   for (const auto& [t, file] : frames_)
-    out += fmt::format("<DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, file);
+    out +=
+        fmt::format("<DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, file);
   out += "</Collection>\n</VTKFile>\n";
   write_file_atomically(path_, out);
 }

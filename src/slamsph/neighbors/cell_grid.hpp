@@ -30,7 +30,8 @@ public:
   const Vec<Dim>& lower() const { return lower_; }
   Vec<Dim> upper() const {
     Vec<Dim> u = lower_;
-    for (int d = 0; d < Dim; ++d) u[d] += counts_[d] * cell_size_[d];
+    for (int d = 0; d < Dim; ++d)
+      u[d] += counts_[d] * cell_size_[d];
     return u;
   }
   bool contains(const Vec<Dim>& x) const {
@@ -51,7 +52,8 @@ public:
   }
   std::size_t linear_index(const std::array<int, Dim>& cell) const {
     std::size_t index = 0;
-    for (int d = Dim - 1; d >= 0; --d) index = index * counts_[d] + static_cast<std::size_t>(cell[d]);
+    for (int d = Dim - 1; d >= 0; --d)
+      index = index * counts_[d] + static_cast<std::size_t>(cell[d]);
     return index;
   }
 
@@ -62,13 +64,17 @@ public:
     cell_of_particle_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-      cell_of_particle_[i] = static_cast<std::uint32_t>(linear_index(cell_coordinates(positions[i])));
+      cell_of_particle_[i] =
+          static_cast<std::uint32_t>(linear_index(cell_coordinates(positions[i])));
     std::fill(cell_start_.begin(), cell_start_.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_particle_[i] + 1];
-    for (std::size_t c = 0; c < cell_count_total_; ++c) cell_start_[c + 1] += cell_start_[c];
+    for (std::size_t i = 0; i < n; ++i)
+      ++cell_start_[cell_of_particle_[i] + 1];
+    for (std::size_t c = 0; c < cell_count_total_; ++c)
+      cell_start_[c + 1] += cell_start_[c];
     cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
     order.resize(n);
-    for (std::size_t i = 0; i < n; ++i) order[cursor_[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      order[cursor_[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   /// Calls visit(begin, end) for each contiguous range of particles in the 3^Dim cells around x.
@@ -95,8 +101,12 @@ public:
     }
   }
 
-  std::size_t cell_count() const { return cell_count_total_; }
-  const std::array<int, Dim>& counts() const { return counts_; }
+  std::size_t cell_count() const {
+    return cell_count_total_;
+  }
+  const std::array<int, Dim>& counts() const {
+    return counts_;
+  }
 
 private:
   Vec<Dim> lower_{};

@@ -13,7 +13,7 @@ namespace slamsph {
 /// over the body particles whose column lies within +-half_width of the probe.
 struct PlateProbes {
   int body = 0;
-  std::vector<double> positions;     // distance from body centre [m]
+  std::vector<double> positions; // distance from body centre [m]
   double half_width = 0.0;
   double bottom_band = 0.0;          // "bottom only": particles within this height of the bottom
   std::vector<double> window_widths; // n_columns x column spacing, per probe [m]

@@ -20,11 +20,11 @@ struct FluidParticles {
   std::vector<Vec<Dim>> velocity_predicted; // v* = v^n + dt/2 F^{n-1/2}, for velocity terms
   std::vector<Vec<Dim>> acceleration;
   std::vector<double> density;
-  std::vector<double> density_mid;          // rho^{n+1/2}
+  std::vector<double> density_mid; // rho^{n+1/2}
   std::vector<double> density_rate;
-  std::vector<double> pressure;             // P(rho^{n+1/2}) of the last force evaluation
+  std::vector<double> pressure; // P(rho^{n+1/2}) of the last force evaluation
   std::vector<Phase> phase;
-  std::vector<std::uint32_t> id;            // stable identity across reorderings
+  std::vector<std::uint32_t> id; // stable identity across reorderings
 
   std::size_t size() const { return position.size(); }
 
@@ -85,7 +85,8 @@ void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order,
   scratch.resize(field.size());
   const std::size_t n = field.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) scratch[i] = field[order[i]];
+  for (std::size_t i = 0; i < n; ++i)
+    scratch[i] = field[order[i]];
   field.swap(scratch);
 }
 template <class T>

@@ -14,7 +14,8 @@ struct BoundaryTermConstants {
   double r_min;            // guard on 1/r
 };
 
-// Boundary force (paper eq. 9): f_ak = m_k B_ak W_hat(r/h) x_ak / r^2, B_ak = 0.02 c_a^2/(m_a + m_k)
+// Boundary force (paper eq. 9): f_ak = m_k B_ak W_hat(r/h) x_ak / r^2, B_ak = 0.02 c_a^2/(m_a +
+// m_k)
 template <int Dim>
 Vec<Dim> boundary_force(const BoundaryTermConstants& k, double sound_speed_a, double mass_a,
                         double mass_k, const Vec<Dim>& x_ak, double r) {

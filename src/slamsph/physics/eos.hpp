@@ -6,14 +6,16 @@
 namespace slamsph {
 
 struct PhaseConstants {
-  double rest_density;          // rho_0 [kg/m^3]
-  double sound_speed;           // c [m/s]
-  double polytropic_exponent;   // gamma [-]
-  double kinematic_viscosity;   // nu = alpha h c / 8 [m^2/s] (method.md §1.4, A6)
-  double particle_mass;         // rho_0 dp^Dim [kg/m in 2D]
+  double rest_density;        // rho_0 [kg/m^3]
+  double sound_speed;         // c [m/s]
+  double polytropic_exponent; // gamma [-]
+  double kinematic_viscosity; // nu = alpha h c / 8 [m^2/s] (method.md §1.4, A6)
+  double particle_mass;       // rho_0 dp^Dim [kg/m in 2D]
 
   /// B = rho_0 c^2 / gamma [Pa]
-  double stiffness() const { return rest_density * sound_speed * sound_speed / polytropic_exponent; }
+  double stiffness() const {
+    return rest_density * sound_speed * sound_speed / polytropic_exponent;
+  }
 };
 
 // Tait: P = rho_0 c^2 / gamma [ (rho / rho_0)^gamma - 1 ]

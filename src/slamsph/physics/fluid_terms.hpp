@@ -17,8 +17,8 @@ inline double pressure_term(double pressure_a, double pressure_b, double density
   return (pressure_a + pressure_b) / (density_a * density_b);
 }
 
-// Interface term (MR2012, paper eq. 4): R_ab = eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)| |pressure term|
-// (zero for like phases, where rest densities are equal).
+// Interface term (MR2012, paper eq. 4): R_ab = eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)| |pressure
+// term| (zero for like phases, where rest densities are equal).
 inline double interface_term(double epsilon, double rest_density_a, double rest_density_b,
                              double pressure_term_ab) {
   return epsilon * std::abs((rest_density_a - rest_density_b) / (rest_density_a + rest_density_b)) *

@@ -18,8 +18,10 @@ struct WendlandC2 {
   explicit WendlandC2(double h) : smoothing_length(h), normalisation(alpha(h)) {}
 
   static constexpr double alpha(double h) {
-    if constexpr (Dim == 2) return 7.0 / (4.0 * pi * h * h);
-    else return 21.0 / (16.0 * pi * h * h * h);
+    if constexpr (Dim == 2)
+      return 7.0 / (4.0 * pi * h * h);
+    else
+      return 21.0 / (16.0 * pi * h * h * h);
   }
 
   double support_radius() const { return 2.0 * smoothing_length; }

@@ -25,7 +25,8 @@ std::array<PhaseConstants, phase_count> phase_constants(const Case& c) {
     return PhaseConstants{rho0, sound_speed, gamma, c.alpha * h * sound_speed / 8.0, rho0 * volume};
   };
   std::array<PhaseConstants, phase_count> phases{};
-  phases[static_cast<int>(Phase::water)] = make(c.water_density, c.water_sound_speed, c.water_gamma);
+  phases[static_cast<int>(Phase::water)] =
+      make(c.water_density, c.water_sound_speed, c.water_gamma);
   phases[static_cast<int>(Phase::air)] = make(c.air_density, c.air_sound_speed(), c.air_gamma);
   return phases;
 }
@@ -41,7 +42,8 @@ namespace {
 std::vector<double> spaced_points(double a, double b, double spacing) {
   const int segments = std::max(1, static_cast<int>(std::lround((b - a) / spacing)));
   std::vector<double> points(static_cast<std::size_t>(segments) + 1);
-  for (int i = 0; i <= segments; ++i) points[static_cast<std::size_t>(i)] = a + (b - a) * i / segments;
+  for (int i = 0; i <= segments; ++i)
+    points[static_cast<std::size_t>(i)] = a + (b - a) * i / segments;
   return points;
 }
 
@@ -53,15 +55,19 @@ void build_tank(const Case& c, Scene<2>& scene) {
   const double x_right = 0.5 * c.tank_width + offset;
   const double y_bottom = -offset;
   const double y_top = c.tank_height() + offset;
-  auto add = [&](double x, double y) { scene.solids.add({x, y}, mass, c.water_density, tank_body, {}); };
+  auto add = [&](double x, double y) {
+    scene.solids.add({x, y}, mass, c.water_density, tank_body, {});
+  };
 
   const std::vector<double> xs = spaced_points(x_left, x_right, spacing);
   const std::vector<double> ys = spaced_points(y_bottom, y_top, spacing);
   for (int layer = 0; layer < c.tank_layers; ++layer) {
     const double depth = layer * spacing;
-    for (double x : xs) add(x, y_bottom - depth); // bottom, corner to corner
+    for (double x : xs)
+      add(x, y_bottom - depth); // bottom, corner to corner
     if (c.tank_lid)
-      for (double x : xs) add(x, y_top + depth);
+      for (double x : xs)
+        add(x, y_top + depth);
     for (std::size_t j = 1; j + 1 < ys.size(); ++j) { // side walls between bottom and lid layers
       add(x_left - depth, ys[j]);
       add(x_right + depth, ys[j]);

@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <unistd.h>
 
@@ -19,7 +19,9 @@ namespace slamsph {
 namespace {
 
 volatile std::sig_atomic_t stop_signal = 0;
-extern "C" void request_stop(int signal_number) { stop_signal = signal_number; }
+extern "C" void request_stop(int signal_number) {
+  stop_signal = signal_number;
+}
 
 /// SIGINT/SIGTERM ask the run loop to stop after the current step; restored on scope exit.
 class StopSignals {
@@ -61,8 +63,9 @@ CaseFigures case_figures(const Case& c, const Scene<2>& scene) {
   if (figures.air > 0) max_sound_speed = std::max(max_sound_speed, c.air_sound_speed());
   figures.dt = c.cfl * c.smoothing_length() / max_sound_speed;
   figures.steps = std::ceil((c.settle_time + c.end_time) / figures.dt);
-  figures.memory_bytes = fluid_bytes_per_particle * static_cast<double>(figures.water + figures.air) +
-                         solid_bytes_per_particle * static_cast<double>(scene.solids.size());
+  figures.memory_bytes =
+      fluid_bytes_per_particle * static_cast<double>(figures.water + figures.air) +
+      solid_bytes_per_particle * static_cast<double>(scene.solids.size());
   return figures;
 }
 
@@ -92,12 +95,14 @@ public:
     }
     last_print_ = elapsed;
     const double eta = fraction > 0 ? elapsed / fraction - elapsed : NAN;
-    const std::string line =
-        fmt::format("t = {:.4f} / {:.4f} s  ({:3.0f} %)  {:.0f} steps/s  elapsed {}  ETA {}", time, end_,
-                    100.0 * fraction, elapsed > 0 ? static_cast<double>(steps) / elapsed : 0.0,
-                    format_duration(elapsed), format_duration(eta));
-    if (interactive_) std::fprintf(stderr, "\r%-100s", line.c_str());
-    else std::fprintf(stderr, "%s\n", line.c_str());
+    const std::string line = fmt::format(
+        "t = {:.4f} / {:.4f} s  ({:3.0f} %)  {:.0f} steps/s  elapsed {}  ETA {}", time, end_,
+        100.0 * fraction, elapsed > 0 ? static_cast<double>(steps) / elapsed : 0.0,
+        format_duration(elapsed), format_duration(eta));
+    if (interactive_)
+      std::fprintf(stderr, "\r%-100s", line.c_str());
+    else
+      std::fprintf(stderr, "%s\n", line.c_str());
     std::fflush(stderr);
   }
   void finish() {
@@ -130,8 +135,9 @@ std::string describe_case(const Case& c) {
   out += fmt::format("case            {}\n", c.name);
   out += fmt::format("particles       water {}  air {}  tank {}  plate {}  (total {})\n", f.water,
                      f.air, f.tank, f.body, f.water + f.air + f.tank + f.body);
-  out += fmt::format("dp, h           {:.6g} m, {:.6g} m (h/dp = {:.4g}); boundary spacing {:.6g} m\n",
-                     c.dp, c.smoothing_length(), c.h_over_dp, c.boundary_spacing());
+  out +=
+      fmt::format("dp, h           {:.6g} m, {:.6g} m (h/dp = {:.4g}); boundary spacing {:.6g} m\n",
+                  c.dp, c.smoothing_length(), c.h_over_dp, c.boundary_spacing());
   out += fmt::format("sound speed     water {:.4g} m/s, air {:.4g} m/s (c_f = {:.4g}, rule {})\n",
                      c.water_sound_speed, c.air_sound_speed(), c.air_sound_speed_factor,
                      c.sound_speed_rule);
@@ -141,8 +147,9 @@ std::string describe_case(const Case& c) {
                      f.steps, c.end_time, c.settle_time, c.end_time);
   out += fmt::format("memory          ~{:.1f} MiB\n", f.memory_bytes / (1024.0 * 1024.0));
   if (c.plate_enabled)
-    out += fmt::format("plate           B = {} m, M = {} kg/m, t = {} m, bottom {} m above still water\n",
-                       c.plate_width, c.plate_mass, c.plate_thickness, c.plate_drop_height);
+    out += fmt::format(
+        "plate           B = {} m, M = {} kg/m, t = {} m, bottom {} m above still water\n",
+        c.plate_width, c.plate_mass, c.plate_thickness, c.plate_drop_height);
   out += fmt::format("output          {}\n", c.output_directory);
   return out;
 }
@@ -150,8 +157,8 @@ std::string describe_case(const Case& c) {
 RunResult run_case(const Case& c, const RunOptions& options) {
   namespace fs = std::filesystem;
   RunResult result;
-  const fs::path out_dir = options.output_directory.empty() ? fs::path(c.output_directory)
-                                                            : options.output_directory;
+  const fs::path out_dir =
+      options.output_directory.empty() ? fs::path(c.output_directory) : options.output_directory;
   result.output_directory = out_dir;
   fs::create_directories(out_dir / "frames");
   write_file_atomically(out_dir / "case.resolved.toml", resolved_case_toml(c));
@@ -166,16 +173,18 @@ RunResult run_case(const Case& c, const RunOptions& options) {
 
   std::vector<std::string> columns{"t [s]"};
   if (has_plate) {
-    for (const char* name : {"plate_bottom [m]", "plate_gap [m]", "plate_velocity [m/s]",
-                             "plate_acceleration [m/s^2]", "plate_specific_force [m/s^2]",
-                             "plate_force [N/m]"})
+    for (const char* name :
+         {"plate_bottom [m]", "plate_gap [m]", "plate_velocity [m/s]", "plate_acceleration [m/s^2]",
+          "plate_specific_force [m/s^2]", "plate_force [N/m]"})
       columns.emplace_back(name);
-    for (std::size_t p = 0; p < probes->positions.size(); ++p) columns.push_back(fmt::format("p{} [Pa]", p + 1));
+    for (std::size_t p = 0; p < probes->positions.size(); ++p)
+      columns.push_back(fmt::format("p{} [Pa]", p + 1));
     for (std::size_t p = 0; p < probes->positions.size(); ++p)
       columns.push_back(fmt::format("p{}_bottom [Pa]", p + 1));
   }
-  for (const char* name : {"ke_water [J/m]", "ke_air [J/m]", "ke_plate [J/m]", "max_air_speed [m/s]",
-                           "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "dt [s]"})
+  for (const char* name :
+       {"ke_water [J/m]", "ke_air [J/m]", "ke_plate [J/m]", "max_air_speed [m/s]",
+        "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "dt [s]"})
     columns.emplace_back(name);
   TimeseriesWriter timeseries(out_dir / "timeseries.csv", columns);
   PvdCollection pvd(out_dir / "particles.pvd");
@@ -193,14 +202,16 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     if (has_plate) {
       const auto& plate = scene.bodies[0];
       const ProbeReading reading = read_plate_probes(*probes, scene);
-      row.insert(row.end(), {plate_bottom(), plate_bottom() - scene.still_water_level, plate.velocity[1],
-                             plate.acceleration[1], plate.acceleration[1] + c.gravity, plate.fluid_force[1]});
+      row.insert(row.end(),
+                 {plate_bottom(), plate_bottom() - scene.still_water_level, plate.velocity[1],
+                  plate.acceleration[1], plate.acceleration[1] + c.gravity, plate.fluid_force[1]});
       row.insert(row.end(), reading.pressure.begin(), reading.pressure.end());
       row.insert(row.end(), reading.pressure_bottom.begin(), reading.pressure_bottom.end());
     }
-    row.insert(row.end(), {fluid.kinetic_water, fluid.kinetic_air, fluid.kinetic_bodies, fluid.max_air_speed,
-                           fluid.max_water_speed, fluid.mean_air_gauge_pressure,
-                           static_cast<double>(fluid.penetrations), solver.last_time_step()});
+    row.insert(row.end(),
+               {fluid.kinetic_water, fluid.kinetic_air, fluid.kinetic_bodies, fluid.max_air_speed,
+                fluid.max_water_speed, fluid.mean_air_gauge_pressure,
+                static_cast<double>(fluid.penetrations), solver.last_time_step()});
     timeseries.write_row(row);
     ++rows_written;
   };
@@ -216,7 +227,8 @@ RunResult run_case(const Case& c, const RunOptions& options) {
 
   auto record_outputs = [&] {
     const bool row_due = output_due(c.output_interval, rows_written);
-    const bool frame_due = c.snapshot_interval > 0 && output_due(c.snapshot_interval, frames_written);
+    const bool frame_due =
+        c.snapshot_interval > 0 && output_due(c.snapshot_interval, frames_written);
     const bool release_due = !release_recorded && solver.time() >= 0.0;
     if (!row_due && !frame_due && !release_due) return;
     const FluidReading fluid = read_fluid(scene);
@@ -228,8 +240,9 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                        {"max_water_speed", fluid.max_water_speed},
                        {"penetrations", fluid.penetrations}};
       if (options.progress)
-        std::fprintf(stderr, "%sat release: mean air gauge pressure %.3g Pa, max air speed %.3g m/s, "
-                             "max water speed %.3g m/s\n",
+        std::fprintf(stderr,
+                     "%sat release: mean air gauge pressure %.3g Pa, max air speed %.3g m/s, "
+                     "max water speed %.3g m/s\n",
                      isatty(fileno(stderr)) ? "\n" : "", fluid.mean_air_gauge_pressure,
                      fluid.max_air_speed, fluid.max_water_speed);
     }
@@ -280,19 +293,27 @@ RunResult run_case(const Case& c, const RunOptions& options) {
 
   const auto& ev = result.events;
   nlohmann::json summary;
-  summary["status"] = result.completed ? "completed" : result.interrupted_by ? "interrupted" : "failed";
+  summary["status"] = result.completed        ? "completed"
+                      : result.interrupted_by ? "interrupted"
+                                              : "failed";
   if (!failure.empty()) summary["failure"] = failure;
   if (result.interrupted_by) summary["signal"] = result.interrupted_by;
-  summary["particles"] = {{"water", figures.water}, {"air", figures.air}, {"tank", figures.tank},
-                          {"plate", figures.body}, {"total", result.particles}};
+  summary["particles"] = {{"water", figures.water},
+                          {"air", figures.air},
+                          {"tank", figures.tank},
+                          {"plate", figures.body},
+                          {"total", result.particles}};
   summary["steps"] = result.steps;
   summary["simulated_time"] = {{"start", start}, {"end", solver.time()}, {"unit", "s"}};
   summary["wall_seconds"] = result.wall_seconds;
   summary["particle_steps_per_second"] =
-      result.wall_seconds > 0 ? static_cast<double>(result.particles) * result.steps / result.wall_seconds : 0.0;
+      result.wall_seconds > 0
+          ? static_cast<double>(result.particles) * result.steps / result.wall_seconds
+          : 0.0;
   summary["fluid_particle_steps_per_second"] =
-      result.wall_seconds > 0 ? static_cast<double>(figures.water + figures.air) * result.steps / result.wall_seconds
-                              : 0.0;
+      result.wall_seconds > 0
+          ? static_cast<double>(figures.water + figures.air) * result.steps / result.wall_seconds
+          : 0.0;
   summary["release"] = release_state;
   if (has_plate) {
     summary["touchdown"] = ev.touchdown_speed.seen
@@ -304,14 +325,15 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     summary["peak_acceleration"] = peak_json(ev.peak_acceleration, "m/s^2");
     nlohmann::json probes_json = nlohmann::json::array();
     for (std::size_t p = 0; p < probes->positions.size(); ++p)
-      probes_json.push_back({{"name", fmt::format("p{}", p + 1)},
-                             {"position", probes->positions[p]},
-                             {"window_columns", probes->window_columns[p]},
-                             {"window_width", probes->window_widths[p]},
-                             {"peak", p < ev.peak_pressure.size() ? peak_json(ev.peak_pressure[p], "Pa") : nullptr},
-                             {"peak_bottom", p < ev.peak_pressure_bottom.size()
-                                                 ? peak_json(ev.peak_pressure_bottom[p], "Pa")
-                                                 : nullptr}});
+      probes_json.push_back(
+          {{"name", fmt::format("p{}", p + 1)},
+           {"position", probes->positions[p]},
+           {"window_columns", probes->window_columns[p]},
+           {"window_width", probes->window_widths[p]},
+           {"peak", p < ev.peak_pressure.size() ? peak_json(ev.peak_pressure[p], "Pa") : nullptr},
+           {"peak_bottom", p < ev.peak_pressure_bottom.size()
+                               ? peak_json(ev.peak_pressure_bottom[p], "Pa")
+                               : nullptr}});
     summary["probes"] = probes_json;
   }
   summary["max_air_speed"] = peak_json(ev.max_air_speed, "m/s");

@@ -13,13 +13,15 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.alpha = c.alpha;
   s.epsilon = c.epsilon;
   s.viscosity_approaching_only = c.viscosity == "approaching";
-  s.boundary = {c.boundary_coefficient, c.smoothing_length(), c.r_min_over_h * c.smoothing_length()};
+  s.boundary = {c.boundary_coefficient, c.smoothing_length(),
+                c.r_min_over_h * c.smoothing_length()};
   s.gravity = {0.0, -c.gravity};
   s.cfl = c.cfl;
   s.acceleration_factor = c.acceleration_factor;
   s.start_time = -c.settle_time;
   s.release_time = 0.0;
-  s.damping_end_time = std::min(-c.settle_time + c.damping_time, 0.0); // damping only while settling
+  s.damping_end_time =
+      std::min(-c.settle_time + c.damping_time, 0.0); // damping only while settling
   s.damping_rate = c.damping_rate;
   return s;
 }
@@ -32,9 +34,11 @@ Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
   fluid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
   solid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
   for (std::size_t a = 0; a < scene_.fluid.size(); ++a)
-    max_sound_speed_ = std::max(max_sound_speed_, scene_.phase_of(scene_.fluid.phase[a]).sound_speed);
+    max_sound_speed_ =
+        std::max(max_sound_speed_, scene_.phase_of(scene_.fluid.phase[a]).sound_speed);
   if (max_sound_speed_ == 0.0)
-    for (const auto& phase : scene_.phases) max_sound_speed_ = std::max(max_sound_speed_, phase.sound_speed);
+    for (const auto& phase : scene_.phases)
+      max_sound_speed_ = std::max(max_sound_speed_, phase.sound_speed);
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
     if (time_ < settings_.release_time) body.held = true; // settling: bodies held until release
@@ -66,8 +70,7 @@ double Solver<Dim>::next_time_step() const {
 template <int Dim>
 void Solver<Dim>::step(double dt) {
   for (auto& body : scene_.bodies)
-    if (time_ + 0.5 * dt >= settings_.release_time && body.held &&
-        body.free_axes != Vec<Dim>{})
+    if (time_ + 0.5 * dt >= settings_.release_time && body.held && body.free_axes != Vec<Dim>{})
       body.held = false; // release at t = 0 (bodies with no free axis stay held)
   drift_half(dt);
   build_neighbours();
@@ -112,7 +115,8 @@ void Solver<Dim>::evaluate_rates() {
   compute_body_accelerations();
 }
 
-// Step 1: x^{n+1/2} = x^n + dt/2 v^n; rho^{n+1/2} = rho^n + dt/2 D^{n-1/2}; v* = v^n + dt/2 F^{n-1/2}
+// Step 1: x^{n+1/2} = x^n + dt/2 v^n; rho^{n+1/2} = rho^n + dt/2 D^{n-1/2}; v* = v^n + dt/2
+// F^{n-1/2}
 template <int Dim>
 void Solver<Dim>::drift_half(double dt) {
   auto& f = scene_.fluid;
@@ -216,11 +220,13 @@ void Solver<Dim>::compute_fluid_rates() {
         const double pressure_ab = pressure_term(p_a, f.pressure[b], rho_a, rho_b);
         double bracket = pressure_ab;
         if (phase_a != phase_b)
-          bracket += interface_term(epsilon, rest_density[phase_a], rest_density[phase_b], pressure_ab);
+          bracket +=
+              interface_term(epsilon, rest_density[phase_a], rest_density[phase_b], pressure_ab);
         if (!ApproachingOnly || v_dot_x < 0.0) {
           const double viscosity_ratio =
-              phase_a == phase_b ? like_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b)
-                                 : unlike_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b);
+              phase_a == phase_b
+                  ? like_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b)
+                  : unlike_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b);
           bracket += viscosity_term(viscosity_ratio, v_dot_x, std::max(r, r_min), h);
         }
         // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
@@ -234,7 +240,8 @@ void Solver<Dim>::compute_fluid_rates() {
         const double r2 = dot(x_ak, x_ak);
         if (r2 >= support_squared) continue;
         const double r = std::sqrt(r2);
-        acceleration += boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
+        acceleration +=
+            boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
         const Vec<Dim> v_ak = v_a - s.velocity[k];
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
           acceleration += boundary_viscous_force(boundary, kernel, nu[phase_a], rho_a, s.density[k],
@@ -295,11 +302,14 @@ void Solver<Dim>::compute_solid_reactions() {
 template <int Dim>
 void Solver<Dim>::compute_body_accelerations() {
   const auto& s = scene_.solids;
-  for (auto& body : scene_.bodies) body.fluid_force = {};
-  for (std::size_t k = 0; k < s.size(); ++k) // fixed order: the reduction is thread-independent
-    if (s.body[k] >= 0) scene_.bodies[static_cast<std::size_t>(s.body[k])].fluid_force += s.force[k];
   for (auto& body : scene_.bodies)
-    body.acceleration = body.held ? Vec<Dim>{} : body.acceleration_from(body.fluid_force, settings_.gravity);
+    body.fluid_force = {};
+  for (std::size_t k = 0; k < s.size(); ++k) // fixed order: the reduction is thread-independent
+    if (s.body[k] >= 0)
+      scene_.bodies[static_cast<std::size_t>(s.body[k])].fluid_force += s.force[k];
+  for (auto& body : scene_.bodies)
+    body.acceleration =
+        body.held ? Vec<Dim>{} : body.acceleration_from(body.fluid_force, settings_.gravity);
 }
 
 // Step 3: v^{n+1} = v^n + dt F; x^{n+1} = x^{n+1/2} + dt/2 v^{n+1};
@@ -333,19 +343,26 @@ template <int Dim>
 void Solver<Dim>::check_state() const {
   const auto& f = scene_.fluid;
   const std::size_t n = f.size();
-  // The first offending particle (lowest index) for each check, so the report is thread-independent.
+  // The first offending particle (lowest index) for each check, so the report is
+  // thread-independent.
   std::size_t first_non_finite = n, first_outside = n, first_density = n;
-#pragma omp parallel for schedule(static) reduction(min : first_non_finite, first_outside, first_density)
+#pragma omp parallel for schedule(static)                                                          \
+    reduction(min                                                                                  \
+              : first_non_finite, first_outside, first_density)
   for (std::size_t a = 0; a < n; ++a) {
     bool finite = std::isfinite(f.density[a]);
     for (int d = 0; d < Dim; ++d)
       finite = finite && std::isfinite(f.velocity[a][d]) && std::isfinite(f.position[a][d]);
     const double ratio = f.density[a] / scene_.phase_of(f.phase[a]).rest_density;
-    if (!finite) first_non_finite = std::min(first_non_finite, a);
-    else if (!fluid_grid_.contains(f.position[a])) first_outside = std::min(first_outside, a);
-    else if (ratio < 0.5 || ratio > 2.0) first_density = std::min(first_density, a);
+    if (!finite)
+      first_non_finite = std::min(first_non_finite, a);
+    else if (!fluid_grid_.contains(f.position[a]))
+      first_outside = std::min(first_outside, a);
+    else if (ratio < 0.5 || ratio > 2.0)
+      first_density = std::min(first_density, a);
   }
-  if (first_non_finite < n) fail_particle(first_non_finite, "has a non-finite position, velocity or density");
+  if (first_non_finite < n)
+    fail_particle(first_non_finite, "has a non-finite position, velocity or density");
   if (first_outside < n) fail_particle(first_outside, "left the domain");
   if (first_density < n) fail_particle(first_density, "has a density outside [0.5, 2] rho_0");
   if (step_count_ > 0 && initial_time_step_ > 0.0 && last_time_step_ < 1e-4 * initial_time_step_)
