@@ -38,7 +38,8 @@ const std::vector<KeySpec>& schema_table() {
       {"air.enabled", &Case::air_enabled, "-",
        "Fill the rest of the tank with air (the with/without-air switch).", nullptr},
       {"air.clearance", &Case::air_clearance, "dp",
-       "Air lattice points closer than this to any solid particle are left out (method.md §1.11, "
+       "Air lattice points closer than this to a solid surface (tank inner layer, plate box) are "
+       "left out (method.md §1.11, "
        "§5.2).",
        nullptr},
       {"plate.enabled", &Case::plate_enabled, "-", "Include the falling plate.", nullptr},

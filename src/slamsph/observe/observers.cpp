@@ -36,7 +36,7 @@ ProbeReading read_plate_probes(const PlateProbes& probes, const Scene<2>& scene)
   for (std::size_t k = 0; k < s.size(); ++k) {
     if (s.body[k] != probes.body) continue;
     const Vec2& offset = s.body_offset[k];
-    const bool bottom = offset[1] - plate.local_lower[1] <= probes.bottom_band;
+    const bool bottom = offset[1] - plate.local_lower[1] <= probes.bottom_band + 1e-9;
     for (std::size_t p = 0; p < count; ++p) {
       if (std::abs(offset[0] - probes.positions[p]) > probes.half_width + 1e-9) continue;
       reading.pressure[p] += s.force[k][1];
@@ -106,11 +106,12 @@ double interpolate_pressure(const Scene<2>& scene, double smoothing_length, cons
   return weights > 0.0 ? weighted / weights : std::nan("");
 }
 
-void EventTracker::observe_body(double time, double gap, double velocity, double acceleration) {
+void EventTracker::observe_body(double time, double midpoint_time, double gap, double velocity,
+                                double acceleration) {
   const bool faster = !touchdown_speed.seen || -velocity > touchdown_speed.value;
   touchdown_speed.offer(-velocity, time);
   if (faster) touchdown_gap = gap;
-  peak_acceleration.offer(acceleration, time);
+  peak_acceleration.offer(acceleration, midpoint_time);
 }
 
 void EventTracker::observe_probes(double time, const ProbeReading& reading) {

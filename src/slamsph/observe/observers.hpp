@@ -56,7 +56,8 @@ public:
     }
   };
 
-  void observe_body(double time, double gap, double velocity, double acceleration);
+  void observe_body(double time, double midpoint_time, double gap, double velocity,
+                    double acceleration);
   void observe_probes(double time, const ProbeReading& reading);
   void observe_fluid(double time, const FluidReading& reading);
 

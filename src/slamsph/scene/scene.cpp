@@ -124,7 +124,8 @@ void build_plate(const Case& c, Scene<2>& scene) {
   plate.column_spacing = column_spacing;
 
   const double particle_mass = c.plate_mass / (static_cast<double>(columns) * rows);
-  const double density = c.plate_mass / (c.plate_width * c.plate_thickness); // sigma / t
+  // rho_p = m_p / (area per particle); equals sigma / t when rows x delta_b = t (method.md A8)
+  const double density = particle_mass / (column_spacing * spacing);
   const auto body_index = static_cast<std::int32_t>(scene.bodies.size());
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < columns; ++i) {
@@ -159,18 +160,22 @@ double distance_to_solids(const Scene<2>& scene, const Vec2& x) {
 Scene<2> build_scene(const Case& c) {
   Scene<2> scene;
   scene.phases = phase_constants<2>(c);
-  scene.still_water_level = c.water_enabled ? c.water_depth : 0.0;
+  const double dp = c.dp;
+  const int water_rows = c.water_enabled ? static_cast<int>(std::lround(c.water_depth / dp)) : 0;
+  const double water_surface = water_rows * dp; // the level the lattice represents
+  // Still water is the level the particles represent (rows x dp), so that drop height, gaps and
+  // hydrostatic density all refer to the same surface.
+  scene.still_water_level = water_surface;
   build_tank(c, scene);
   if (c.plate_enabled) build_plate(c, scene);
 
-  const double dp = c.dp;
-  const double x0 = -0.5 * c.tank_width;
   const int tank_columns = static_cast<int>(std::floor(c.tank_width / dp + 1e-9));
   const int tank_rows = static_cast<int>(std::floor(c.tank_height() / dp + 1e-9));
   const int water_columns =
       c.water_enabled ? static_cast<int>(std::floor(c.water_width / dp + 1e-9)) : 0;
-  const int water_rows = c.water_enabled ? static_cast<int>(std::lround(c.water_depth / dp)) : 0;
-  const double water_surface = water_rows * dp; // level the lattice represents
+  // Lattice centred in the tank: the remainder W - N dp is split between the two side walls and
+  // the lattice is mirror-symmetric about the plate's centre column at x = 0.
+  const double x0 = -0.5 * tank_columns * dp;
   const PhaseConstants& water = scene.phases[static_cast<int>(Phase::water)];
   const PhaseConstants& air = scene.phases[static_cast<int>(Phase::air)];
   const double clearance = c.air_clearance * dp - 1e-9;

@@ -261,11 +261,14 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         break;
       }
       solver.step(solver.next_time_step());
-      if (has_plate && solver.time() >= 0.0) {
+      if (has_plate && !scene.bodies[0].held) {
+        // Velocity and gap are at t^{n+1}; acceleration and forces at the mid-step t^{n+1/2}.
         const auto& plate = scene.bodies[0];
-        result.events.observe_body(solver.time(), plate_bottom() - scene.still_water_level,
-                                   plate.velocity[1], plate.acceleration[1]);
-        result.events.observe_probes(solver.time(), read_plate_probes(*probes, scene));
+        const double midpoint = solver.time() - 0.5 * solver.last_time_step();
+        result.events.observe_body(solver.time(), midpoint,
+                                   plate_bottom() - scene.still_water_level, plate.velocity[1],
+                                   plate.acceleration[1]);
+        result.events.observe_probes(midpoint, read_plate_probes(*probes, scene));
       }
       record_outputs();
       progress.update(solver.time(), solver.step_count());
