@@ -3,6 +3,7 @@
 #include "slamsph/physics/kernel.hpp"
 
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace slamsph {
@@ -89,6 +90,41 @@ FluidReading read_fluid(const Scene<2>& scene) {
   for (const auto& body : scene.bodies)
     r.kinetic_bodies += 0.5 * body.mass * dot(body.velocity, body.velocity);
   return r;
+}
+
+WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_x,
+                            double wall_band) {
+  // Bin water particles in square cells of edge bulk_distance; a particle belongs to the bulk if
+  // another water particle lies within bulk_distance (searched in the 3x3 neighbouring cells).
+  const auto& f = scene.fluid;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
+  auto cell_of = [&](const Vec2& x) {
+    return std::make_pair(static_cast<long>(std::floor(x[0] / bulk_distance)),
+                          static_cast<long>(std::floor(x[1] / bulk_distance)));
+  };
+  for (std::size_t a = 0; a < f.size(); ++a)
+    if (f.phase[a] == Phase::water) cells[cell_of(f.position[a])].push_back(a);
+  WaterFront front{-1e300, 0.0};
+  for (const auto& [cell, members] : cells)
+    for (std::size_t a : members) {
+      bool in_bulk = false;
+      for (long dx = -1; dx <= 1 && !in_bulk; ++dx)
+        for (long dy = -1; dy <= 1 && !in_bulk; ++dy) {
+          auto it = cells.find({cell.first + dx, cell.second + dy});
+          if (it == cells.end()) continue;
+          for (std::size_t b : it->second)
+            if (b != a && norm(f.position[a] - f.position[b]) <= bulk_distance) {
+              in_bulk = true;
+              break;
+            }
+        }
+      if (!in_bulk) continue;
+      const Vec2& x = f.position[a];
+      front.front_x = std::max(front.front_x, x[0]);
+      if (std::abs(x[0] - wall_x) <= wall_band)
+        front.column_height = std::max(front.column_height, x[1]);
+    }
+  return front;
 }
 
 double interpolate_pressure(const Scene<2>& scene, double smoothing_length, const Vec2& point) {

@@ -44,6 +44,16 @@ FluidReading read_fluid(const Scene<2>& scene);
 /// p(x) = sum_b P_b W(x - x_b) V_b / sum_b W(x - x_b) V_b, V_b = m_b / rho_b. NaN if no neighbour.
 double interpolate_pressure(const Scene<2>& scene, double smoothing_length, const Vec2& point);
 
+/// Water front and column height (dam break, method.md §3 case 3): the largest x of a water
+/// particle that has a water neighbour within `bulk_distance` (isolated droplets ignored), and the
+/// largest y of such a particle within `wall_band` of `wall_x`.
+struct WaterFront {
+  double front_x = 0.0;
+  double column_height = 0.0;
+};
+WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_x,
+                            double wall_band);
+
 /// Peak and event tracking over the run, fed once per step after release.
 class EventTracker {
 public:
