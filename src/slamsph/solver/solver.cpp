@@ -73,16 +73,7 @@ void Solver<Dim>::step(double dt) {
     if (time_ + 0.5 * dt >= settings_.release_time && body.held && body.free_axes != Vec<Dim>{})
       body.held = false; // release at t = 0 (bodies with no free axis stay held)
   drift_half(dt);
-  build_neighbours();
-  compute_pressure();
-  if (settings_.viscosity_approaching_only) {
-    compute_fluid_rates<true>();
-    compute_solid_reactions<true>();
-  } else {
-    compute_fluid_rates<false>();
-    compute_solid_reactions<false>();
-  }
-  compute_body_accelerations();
+  evaluate_forces();
   kick_and_drift(dt);
   time_ += dt;
   last_time_step_ = dt;
@@ -103,6 +94,12 @@ void Solver<Dim>::evaluate_rates() {
     body.velocity_predicted = body.velocity;
     place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
   }
+  evaluate_forces();
+}
+
+// Step 2: neighbours at the mid-step positions, then P(rho^{n+1/2}), F, D and the reactions.
+template <int Dim>
+void Solver<Dim>::evaluate_forces() {
   build_neighbours();
   compute_pressure();
   if (settings_.viscosity_approaching_only) {

@@ -61,6 +61,7 @@ public:
 
 private:
   void drift_half(double dt);
+  void evaluate_forces();
   void build_neighbours();
   void compute_pressure();
   template <bool ApproachingOnly>
