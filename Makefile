@@ -10,7 +10,7 @@ DEMO_PACKAGES := python3-matplotlib
 
 DEMO_RUN := runs/demo
 
-.PHONY: all deps demo-deps build test demo bench clean
+.PHONY: all deps demo-deps build test test-sanitize demo bench clean
 
 all: build
 
@@ -38,6 +38,12 @@ build: deps
 test: build
 	ctest --preset release
 
+# The same suite built with AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it too).
+test-sanitize: deps
+	cmake --preset sanitize
+	cmake --build --preset sanitize -j $(JOBS)
+	ctest --preset sanitize
+
 # The default air-cushion case (P45 with air) at a coarse resolution, then its plots.
 demo: build demo-deps
 	./$(BUILD_DIR)/slamsph run cases/plate_drop.toml --set resolution.dp=0.01 --out $(DEMO_RUN) --force
@@ -48,4 +54,4 @@ bench: build
 	./$(BUILD_DIR)/bench/bench_plate_drop
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) build-sanitize
