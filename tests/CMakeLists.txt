@@ -30,3 +30,6 @@ add_test(NAME cli.signals
                  ${PROJECT_SOURCE_DIR}/cases/plate_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_signals)
 set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.signals
                      PROPERTIES LABELS cli)
+
+# Hostile input: adversarial case files, and (with SLAMSPH_FUZZ=ON and clang) a libFuzzer target.
+add_subdirectory(fuzz)
