@@ -35,6 +35,7 @@ add_library(slamsph_core STATIC
   src/slamsph/io/vtk.cpp
   src/slamsph/io/csv.cpp
   src/slamsph/io/summary.cpp
+  src/slamsph/io/checkpoint.cpp
 )
 target_include_directories(slamsph_core PUBLIC src)
 target_link_libraries(slamsph_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus

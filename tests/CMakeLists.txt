@@ -28,7 +28,10 @@ add_test(NAME cli.shipped_cases_check
 add_test(NAME cli.signals
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/signals.sh $<TARGET_FILE:slamsph>
                  ${PROJECT_SOURCE_DIR}/cases/plate_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_signals)
-set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.signals
+add_test(NAME cli.resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:slamsph>
+                 ${PROJECT_SOURCE_DIR}/cases/plate_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_resume)
+set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.signals cli.resume
                      PROPERTIES LABELS cli)
 
 # Hostile input: adversarial case files, and (with SLAMSPH_FUZZ=ON and clang) a libFuzzer target.

@@ -1,5 +1,6 @@
 // The slamsph command line: run, check, keys.
 #include "slamsph/case/case.hpp"
+#include "slamsph/io/checkpoint.hpp"
 #include "slamsph/solver/run.hpp"
 
 #include <CLI/CLI.hpp>
@@ -16,24 +17,38 @@ constexpr int exit_bad_input = 2;
 constexpr int exit_simulation_failed = 3;
 
 int run_command(const std::string& case_file, const std::vector<std::string>& overrides,
-                const std::string& out_dir, bool quiet, bool force) {
-  const slamsph::Case c = slamsph::load_case(case_file, overrides);
-  const std::filesystem::path folder =
-      out_dir.empty() ? std::filesystem::path(c.output_directory) : std::filesystem::path(out_dir);
-  if (!force && (std::filesystem::exists(folder / "summary.json") ||
-                 std::filesystem::exists(folder / "timeseries.csv")))
+                const std::string& out_dir, bool quiet, bool force, const std::string& resume_dir) {
+  namespace fs = std::filesystem;
+  if (!resume_dir.empty() && (!case_file.empty() || !overrides.empty() || !out_dir.empty()))
+    throw slamsph::CaseError("--resume RUN_DIR continues a run with its own case.resolved.toml: "
+                             "give no case file, --set or --out with it");
+  if (resume_dir.empty() && case_file.empty())
+    throw slamsph::CaseError("run: give a case file, or --resume RUN_DIR");
+  const bool resume = !resume_dir.empty();
+  const slamsph::Case c = resume ? slamsph::load_case(fs::path(resume_dir) / "case.resolved.toml")
+                                 : slamsph::load_case(case_file, overrides);
+  const fs::path folder = resume            ? fs::path(resume_dir)
+                          : out_dir.empty() ? fs::path(c.output_directory)
+                                            : fs::path(out_dir);
+  if (!resume && !force &&
+      (fs::exists(folder / "summary.json") || fs::exists(folder / "timeseries.csv")))
     throw slamsph::CaseError(fmt::format("{}: the folder holds another run; use --force to "
-                                         "overwrite it, or --out to choose another folder",
-                                         folder.string()));
+                                         "overwrite it, --out to choose another folder, or "
+                                         "--resume {} to continue it",
+                                         folder.string(), folder.string()));
   if (!quiet) std::fputs(slamsph::describe_case(c).c_str(), stdout);
   std::fflush(stdout);
   slamsph::RunOptions options;
-  options.output_directory = out_dir;
+  options.output_directory = folder;
   options.progress = !quiet;
+  options.resume = resume;
   const slamsph::RunResult result = slamsph::run_case(c, options);
   if (result.interrupted_by != 0) {
-    std::fprintf(stderr, "slamsph: interrupted by signal %d at t = %.6g s; outputs flushed in %s\n",
+    std::fprintf(stderr,
+                 "slamsph: interrupted by signal %d at t = %.6g s; outputs and a checkpoint are in "
+                 "%s\nslamsph: continue with: slamsph run --resume %s\n",
                  result.interrupted_by, result.simulated_time,
+                 result.output_directory.string().c_str(),
                  result.output_directory.string().c_str());
     return 128 + result.interrupted_by;
   }
@@ -76,7 +91,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   bool quiet = false, force = false;
   auto* run = app.add_subcommand("run", "Run a case");
-  run->add_option("case", case_file, "Case file (TOML)")->required();
+  std::string resume_dir;
+  run->add_option("case", case_file, "Case file (TOML)");
+  run->add_option("--resume", resume_dir, "Continue the run in RUN_DIR from its last checkpoint");
   run->add_option("--out", out_dir, "Run folder (default: output.directory of the case)");
   run->add_option("--set", overrides, "Override a key: --set dotted.key=value (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
@@ -100,7 +117,7 @@ int main(int argc, char** argv) {
   if (threads > 0) omp_set_num_threads(threads);
 
   try {
-    if (*run) return run_command(case_file, overrides, out_dir, quiet, force);
+    if (*run) return run_command(case_file, overrides, out_dir, quiet, force, resume_dir);
     if (*check) {
       const slamsph::Case c = slamsph::load_case(case_file, overrides);
       std::fputs(slamsph::describe_case(c).c_str(), stdout);
@@ -110,6 +127,9 @@ int main(int argc, char** argv) {
       std::fputs(slamsph::case_keys_markdown().c_str(), stdout);
       return 0;
     }
+  } catch (const slamsph::CheckpointError& error) {
+    std::fprintf(stderr, "slamsph: error: %s\n", error.what());
+    return exit_bad_input;
   } catch (const slamsph::CaseError& error) {
     std::fprintf(stderr, "slamsph: error: %s\n", error.what());
     return exit_bad_input;

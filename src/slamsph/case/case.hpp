@@ -74,9 +74,10 @@ struct Case {
   double acceleration_factor = 0.25; // dt <= factor sqrt(h / max|a|)
 
   // [output]
-  double output_interval = 2e-4;   // timeseries row interval [s]
-  double snapshot_interval = 0.01; // VTK frame interval [s]; 0 disables frames
-  std::string output_directory;    // default runs/<name>
+  double output_interval = 2e-4;     // timeseries row interval [s]
+  double snapshot_interval = 0.01;   // VTK frame interval [s]; 0 disables frames
+  double checkpoint_interval = 0.05; // [s] of simulated time; 0: only at the end and on a signal
+  std::string output_directory;      // default runs/<name>
 
   // [probes]
   std::vector<double> probe_positions{0.0, 0.05, 0.15, 0.20}; // distance from plate centre [m]

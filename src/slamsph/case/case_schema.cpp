@@ -100,6 +100,10 @@ const std::vector<KeySpec>& schema_table() {
        nullptr},
       {"output.snapshot_interval", &Case::snapshot_interval, "s",
        "Interval between VTK particle frames; 0 writes none.", nullptr},
+      {"output.checkpoint_interval", &Case::checkpoint_interval, "s",
+       "Simulated time between checkpoints (checkpoint.bin, for --resume); 0: only at the end and "
+       "when stopped by a signal.",
+       nullptr},
       {"output.directory", &Case::output_directory, "-", "Run folder.", "runs/<case.name>"},
       {"probes.positions", &Case::probe_positions, "m",
        "Probe distances from the plate centre (strip-force pressure, method.md §1.10).",

@@ -31,6 +31,18 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path,
   header += "\n";
   std::fputs(header.c_str(), file_);
   std::fflush(file_);
+  bytes_ = header.size();
+}
+
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, std::size_t column_count,
+                                   std::uint64_t keep_bytes)
+    : columns_(column_count), bytes_(keep_bytes) {
+  std::error_code error;
+  if (std::filesystem::file_size(path, error) < keep_bytes || error)
+    throw std::runtime_error(fmt::format("{} is shorter than at the checkpoint", path.string()));
+  std::filesystem::resize_file(path, keep_bytes);
+  file_ = std::fopen(path.string().c_str(), "a");
+  if (!file_) throw std::runtime_error(fmt::format("cannot append to {}", path.string()));
 }
 
 TimeseriesWriter::~TimeseriesWriter() {
@@ -48,6 +60,7 @@ void TimeseriesWriter::write_row(const std::vector<double>& values) {
   // One fputs + fflush per row: the file only ever ends in complete rows or one partial row.
   std::fputs(row.c_str(), file_);
   std::fflush(file_);
+  bytes_ += row.size();
 }
 
 } // namespace slamsph

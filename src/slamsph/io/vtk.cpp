@@ -93,6 +93,15 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
 
 void PvdCollection::add(double time, const std::string& relative_file) {
   frames_.emplace_back(time, relative_file);
+  write();
+}
+
+void PvdCollection::reset(std::vector<std::pair<double, std::string>> frames) {
+  frames_ = std::move(frames);
+  write();
+}
+
+void PvdCollection::write() const {
   std::string out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
                     "byte_order=\"LittleEndian\">\n<Collection>\n";
   for (const auto& [t, file] : frames_)

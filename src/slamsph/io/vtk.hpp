@@ -18,8 +18,12 @@ public:
   explicit PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}
   /// Adds a frame (file relative to the .pvd's folder) and rewrites the .pvd.
   void add(double time, const std::string& relative_file);
+  /// Replaces the frame list (resume) and rewrites the .pvd.
+  void reset(std::vector<std::pair<double, std::string>> frames);
+  const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
 
 private:
+  void write() const;
   std::filesystem::path path_;
   std::vector<std::pair<double, std::string>> frames_;
 };

@@ -1,5 +1,6 @@
 #include "slamsph/solver/run.hpp"
 
+#include "slamsph/io/checkpoint.hpp"
 #include "slamsph/io/csv.hpp"
 #include "slamsph/io/files.hpp"
 #include "slamsph/io/summary.hpp"
@@ -160,10 +161,34 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   const fs::path out_dir =
       options.output_directory.empty() ? fs::path(c.output_directory) : options.output_directory;
   result.output_directory = out_dir;
-  fs::create_directories(out_dir / "frames");
-  write_file_atomically(out_dir / "case.resolved.toml", resolved_case_toml(c));
+  const fs::path checkpoint_path = out_dir / "checkpoint.bin";
+  const std::uint64_t fingerprint = case_fingerprint(c);
 
   Solver<2> solver(build_scene(c), solver_settings(c));
+  RunProgress progress_state;
+  if (options.resume) {
+    Checkpoint checkpoint = read_checkpoint(checkpoint_path);
+    if (checkpoint.case_fingerprint != fingerprint)
+      throw CheckpointError(fmt::format("{}: the checkpoint belongs to a different case than {}",
+                                        checkpoint_path.string(),
+                                        (out_dir / "case.resolved.toml").string()));
+    Scene<2>& scene = solver.scene();
+    if (checkpoint.fluid.size() != scene.fluid.size() ||
+        checkpoint.solids.size() != scene.solids.size() ||
+        checkpoint.bodies.size() != scene.bodies.size())
+      throw CheckpointError(
+          fmt::format("{}: particle counts differ from the case", checkpoint_path.string()));
+    scene.fluid = std::move(checkpoint.fluid);
+    scene.solids = std::move(checkpoint.solids);
+    scene.bodies = std::move(checkpoint.bodies);
+    solver.restore_clock(checkpoint.clock);
+    progress_state = std::move(checkpoint.progress);
+    result.events = std::move(checkpoint.events);
+  } else {
+    fs::create_directories(out_dir / "frames");
+    write_file_atomically(out_dir / "case.resolved.toml", resolved_case_toml(c));
+  }
+
   const Scene<2>& scene = solver.scene();
   const CaseFigures figures = case_figures(c, scene);
   result.particles = scene.fluid.size() + scene.solids.size();
@@ -186,15 +211,18 @@ RunResult run_case(const Case& c, const RunOptions& options) {
        {"ke_water [J/m]", "ke_air [J/m]", "ke_plate [J/m]", "max_air_speed [m/s]",
         "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "dt [s]"})
     columns.emplace_back(name);
-  TimeseriesWriter timeseries(out_dir / "timeseries.csv", columns);
+  const fs::path timeseries_path = out_dir / "timeseries.csv";
+  TimeseriesWriter timeseries = options.resume ? TimeseriesWriter(timeseries_path, columns.size(),
+                                                                  progress_state.timeseries_bytes)
+                                               : TimeseriesWriter(timeseries_path, columns);
   PvdCollection pvd(out_dir / "particles.pvd");
+  if (options.resume) pvd.reset(progress_state.frames);
 
-  const double start = solver.time();
+  const double start = -c.settle_time;
   const double end = c.end_time;
-  ProgressReporter progress(options.progress, start, end);
-  std::uint64_t rows_written = 0, frames_written = 0;
-  bool release_recorded = false;
-  nlohmann::json release_state;
+  ProgressReporter progress(options.progress, solver.time(), end);
+  RunProgress& state = progress_state;
+  nlohmann::json release_state = nlohmann::json::parse(state.release_state_json);
   auto plate_bottom = [&] { return scene.bodies[0].position[1] + scene.bodies[0].local_lower[1]; };
 
   auto write_row = [&](const FluidReading& fluid) {
@@ -213,48 +241,63 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                 fluid.max_water_speed, fluid.mean_air_gauge_pressure,
                 static_cast<double>(fluid.penetrations), solver.last_time_step()});
     timeseries.write_row(row);
-    ++rows_written;
+    ++state.rows_written;
   };
   auto write_frame = [&] {
-    const std::string name = fmt::format("frames/particles_{:04}.vtp", frames_written);
+    const std::string name = fmt::format("frames/particles_{:04}.vtp", state.frames_written);
     write_particles_vtp(out_dir / name, scene);
     pvd.add(solver.time(), name);
-    ++frames_written;
+    ++state.frames_written;
   };
-  auto output_due = [&](double interval, std::uint64_t written) {
+  auto write_checkpoint_now = [&] {
+    state.timeseries_bytes = timeseries.bytes_written();
+    state.frames = pvd.frames();
+    state.release_state_json = release_state.dump();
+    RunProgress saved = state;
+    saved.wall_seconds = state.wall_seconds + progress.seconds_since_start();
+    write_checkpoint(checkpoint_path, fingerprint, solver, saved, result.events);
+  };
+  auto due = [&](double interval, std::uint64_t written) {
     return solver.time() >= start + static_cast<double>(written) * interval - 1e-12;
   };
 
   auto record_outputs = [&] {
-    const bool row_due = output_due(c.output_interval, rows_written);
+    const bool row_due = due(c.output_interval, state.rows_written);
     const bool frame_due =
-        c.snapshot_interval > 0 && output_due(c.snapshot_interval, frames_written);
-    const bool release_due = !release_recorded && solver.time() >= 0.0;
-    if (!row_due && !frame_due && !release_due) return;
-    const FluidReading fluid = read_fluid(scene);
-    if (release_due) {
-      release_recorded = true;
-      release_state = {{"time", solver.time()},
-                       {"mean_air_gauge_pressure", fluid.mean_air_gauge_pressure},
-                       {"max_air_speed", fluid.max_air_speed},
-                       {"max_water_speed", fluid.max_water_speed},
-                       {"penetrations", fluid.penetrations}};
-      if (options.progress)
-        std::fprintf(stderr,
-                     "%sat release: mean air gauge pressure %.3g Pa, max air speed %.3g m/s, "
-                     "max water speed %.3g m/s\n",
-                     isatty(fileno(stderr)) ? "\n" : "", fluid.mean_air_gauge_pressure,
-                     fluid.max_air_speed, fluid.max_water_speed);
+        c.snapshot_interval > 0 && due(c.snapshot_interval, state.frames_written);
+    const bool release_due = !state.release_recorded && solver.time() >= 0.0;
+    if (row_due || frame_due || release_due) {
+      const FluidReading fluid = read_fluid(scene);
+      if (release_due) {
+        state.release_recorded = true;
+        release_state = {{"time", solver.time()},
+                         {"mean_air_gauge_pressure", fluid.mean_air_gauge_pressure},
+                         {"max_air_speed", fluid.max_air_speed},
+                         {"max_water_speed", fluid.max_water_speed},
+                         {"penetrations", fluid.penetrations}};
+        if (options.progress)
+          std::fprintf(stderr,
+                       "%sat release: mean air gauge pressure %.3g Pa, max air speed %.3g m/s, "
+                       "max water speed %.3g m/s\n",
+                       isatty(fileno(stderr)) ? "\n" : "", fluid.mean_air_gauge_pressure,
+                       fluid.max_air_speed, fluid.max_water_speed);
+      }
+      if (solver.time() >= 0.0) result.events.observe_fluid(solver.time(), fluid);
+      if (row_due) write_row(fluid);
+      if (frame_due) write_frame();
     }
-    if (solver.time() >= 0.0) result.events.observe_fluid(solver.time(), fluid);
-    if (row_due) write_row(fluid);
-    if (frame_due) write_frame();
+    // Checkpoints after the outputs of this step, so that a resumed run repeats none of them.
+    if (c.checkpoint_interval > 0 && solver.step_count() > 0 &&
+        due(c.checkpoint_interval, state.checkpoints_written + 1)) {
+      ++state.checkpoints_written;
+      write_checkpoint_now();
+    }
   };
 
   std::string failure;
   const StopSignals stop_signals;
   try {
-    record_outputs();
+    if (!options.resume) record_outputs();
     while (solver.time() < end - 1e-12) {
       if (stop_signal != 0) {
         result.interrupted_by = stop_signal;
@@ -273,26 +316,25 @@ RunResult run_case(const Case& c, const RunOptions& options) {
       record_outputs();
       progress.update(solver.time(), solver.step_count());
     }
-    if (result.interrupted_by != 0) {
-      write_row(read_fluid(scene)); // the state where the run stopped
-      write_frame();
-    } else {
+    write_checkpoint_now(); // at the end, or where a signal stopped the run
+    if (result.interrupted_by != 0)
+      write_frame(); // the state where the run stopped
+    else
       result.completed = true;
-    }
   } catch (const SimulationError& error) {
     failure = error.what();
     result.failure = failure;
-    write_frame(); // the state at failure, for ParaView
+    write_frame(); // the state at failure, for ParaView (no checkpoint of an invalid state)
   }
   progress.update(solver.time(), solver.step_count(), true);
   progress.finish();
-  if (result.completed && frames_written > 0 && c.snapshot_interval > 0 &&
-      !output_due(c.snapshot_interval, frames_written - 1))
-    write_frame();
+  if (result.completed && c.snapshot_interval > 0 &&
+      (pvd.frames().empty() || pvd.frames().back().first < solver.time() - 1e-12))
+    write_frame(); // the final state
 
   result.steps = solver.step_count();
   result.simulated_time = solver.time();
-  result.wall_seconds = progress.seconds_since_start();
+  result.wall_seconds = state.wall_seconds + progress.seconds_since_start();
 
   const auto& ev = result.events;
   nlohmann::json summary;
@@ -300,7 +342,10 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                       : result.interrupted_by ? "interrupted"
                                               : "failed";
   if (!failure.empty()) summary["failure"] = failure;
-  if (result.interrupted_by) summary["signal"] = result.interrupted_by;
+  if (result.interrupted_by) {
+    summary["signal"] = result.interrupted_by;
+    summary["resume"] = fmt::format("slamsph run --resume {}", out_dir.string());
+  }
   summary["particles"] = {{"water", figures.water},
                           {"air", figures.air},
                           {"tank", figures.tank},

@@ -13,6 +13,7 @@ namespace slamsph {
 struct RunOptions {
   std::filesystem::path output_directory; // empty: the case's output.directory
   bool progress = true;                   // progress line on stderr
+  bool resume = false;                    // continue from output_directory/checkpoint.bin
 };
 
 struct RunResult {

@@ -39,6 +39,14 @@ struct SolverSettings {
 
 SolverSettings<2> solver_settings(const Case& c);
 
+/// The solver's own state besides the particles: what a checkpoint must carry.
+struct SolverClock {
+  double time = 0.0;
+  std::uint64_t step_count = 0;
+  double last_time_step = 0.0;
+  double initial_time_step = 0.0;
+};
+
 template <int Dim>
 class Solver {
 public:
@@ -56,6 +64,14 @@ public:
   Scene<Dim>& scene() { return scene_; }
   const SolverSettings<Dim>& settings() const { return settings_; }
   const WendlandC2<Dim>& kernel() const { return kernel_; }
+  SolverClock clock() const { return {time_, step_count_, last_time_step_, initial_time_step_}; }
+  /// Restores a checkpointed state: the particles and bodies (assigned to scene()) and the clock.
+  void restore_clock(const SolverClock& clock) {
+    time_ = clock.time;
+    step_count_ = clock.step_count;
+    last_time_step_ = clock.last_time_step;
+    initial_time_step_ = clock.initial_time_step;
+  }
   /// Recomputes pressure, rates and reactions at the current state without advancing (tests).
   void evaluate_rates();
 

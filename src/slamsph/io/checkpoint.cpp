@@ -1,0 +1,243 @@
+#include "slamsph/io/checkpoint.hpp"
+
+#include "slamsph/io/files.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+
+namespace slamsph {
+
+namespace {
+
+constexpr char magic[8] = {'S', 'L', 'A', 'M', 'S', 'P', 'H', 'C'};
+
+// FNV-1a, 64 bit
+std::uint64_t fnv1a(const char* data, std::size_t size) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+class Writer {
+public:
+  template <class T>
+  void put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes.append(reinterpret_cast<const char*>(&value), sizeof(T));
+  }
+  template <class T>
+  void put(const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put<std::uint64_t>(values.size());
+    bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  }
+  void put(const std::string& text) {
+    put<std::uint64_t>(text.size());
+    bytes.append(text);
+  }
+  void put(const EventTracker::Peak& peak) {
+    put(peak.value);
+    put(peak.time);
+    put<std::uint8_t>(peak.seen);
+  }
+  std::string bytes;
+};
+
+class Reader {
+public:
+  Reader(const std::string& bytes, std::size_t begin, std::size_t end)
+      : bytes_(bytes), position_(begin), end_(end) {}
+  template <class T>
+  T get() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T value;
+    take(&value, sizeof(T));
+    return value;
+  }
+  template <class T>
+  void get(std::vector<T>& values) {
+    const auto count = get<std::uint64_t>();
+    if (count > (end_ - position_) / sizeof(T)) throw CheckpointError("checkpoint is truncated");
+    values.resize(count);
+    take(values.data(), count * sizeof(T));
+  }
+  std::string get_string() {
+    const auto size = get<std::uint64_t>();
+    if (size > end_ - position_) throw CheckpointError("checkpoint is truncated");
+    std::string text(bytes_.data() + position_, size);
+    position_ += size;
+    return text;
+  }
+  EventTracker::Peak get_peak() {
+    EventTracker::Peak peak;
+    peak.value = get<double>();
+    peak.time = get<double>();
+    peak.seen = get<std::uint8_t>() != 0;
+    return peak;
+  }
+  bool at_end() const { return position_ == end_; }
+
+private:
+  void take(void* out, std::size_t size) {
+    if (size > end_ - position_) throw CheckpointError("checkpoint is truncated");
+    std::memcpy(out, bytes_.data() + position_, size);
+    position_ += size;
+  }
+  const std::string& bytes_;
+  std::size_t position_;
+  std::size_t end_;
+};
+
+template <class Io, class Particles>
+void fluid_fields(Io& io, Particles& f) {
+  io(f.position), io(f.velocity), io(f.velocity_predicted), io(f.acceleration), io(f.density),
+      io(f.density_mid), io(f.density_rate), io(f.pressure), io(f.phase), io(f.id);
+}
+
+template <class Io, class Particles>
+void solid_fields(Io& io, Particles& s) {
+  io(s.position), io(s.velocity), io(s.body_offset), io(s.force), io(s.mass), io(s.density),
+      io(s.body), io(s.id);
+}
+
+} // namespace
+
+std::uint64_t case_fingerprint(const Case& c) {
+  Case physics = c;
+  physics.output_directory.clear();
+  const std::string text = resolved_case_toml(physics);
+  return fnv1a(text.data(), text.size());
+}
+
+void write_checkpoint(const std::filesystem::path& path, std::uint64_t fingerprint,
+                      const Solver<2>& solver, const RunProgress& progress,
+                      const EventTracker& events) {
+  Writer w;
+  w.put(fingerprint);
+  const SolverClock clock = solver.clock();
+  w.put(clock.time), w.put(clock.step_count), w.put(clock.last_time_step),
+      w.put(clock.initial_time_step);
+  const Scene<2>& scene = solver.scene();
+  auto put = [&](const auto& field) { w.put(field); };
+  fluid_fields(put, scene.fluid);
+  solid_fields(put, scene.solids);
+  w.put<std::uint64_t>(scene.bodies.size());
+  for (const auto& b : scene.bodies) {
+    w.put(b.name), w.put(b.mass), w.put(b.position), w.put(b.velocity), w.put(b.velocity_predicted),
+        w.put(b.acceleration), w.put(b.fluid_force), w.put(b.free_axes),
+        w.put<std::uint8_t>(b.held), w.put(b.local_lower), w.put(b.local_upper),
+        w.put(b.column_spacing);
+  }
+  w.put(progress.rows_written), w.put(progress.frames_written), w.put(progress.checkpoints_written),
+      w.put<std::uint8_t>(progress.release_recorded), w.put(progress.release_state_json);
+  w.put<std::uint64_t>(progress.frames.size());
+  for (const auto& [time, file] : progress.frames)
+    w.put(time), w.put(file);
+  w.put(progress.timeseries_bytes), w.put(progress.wall_seconds);
+  w.put(events.touchdown_speed), w.put(events.touchdown_gap), w.put(events.peak_acceleration);
+  w.put<std::uint64_t>(events.peak_pressure.size());
+  for (const auto& peak : events.peak_pressure)
+    w.put(peak);
+  w.put<std::uint64_t>(events.peak_pressure_bottom.size());
+  for (const auto& peak : events.peak_pressure_bottom)
+    w.put(peak);
+  w.put(events.max_air_speed), w.put<std::uint64_t>(events.max_penetrations);
+
+  std::string file(magic, sizeof(magic));
+  const std::uint32_t version = checkpoint_format_version;
+  const std::uint64_t size = w.bytes.size();
+  const std::uint64_t checksum = fnv1a(w.bytes.data(), w.bytes.size());
+  file.append(reinterpret_cast<const char*>(&version), sizeof(version));
+  file.append(reinterpret_cast<const char*>(&size), sizeof(size));
+  file += w.bytes;
+  file.append(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
+  write_file_atomically(path, file);
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(fmt::format("{}: no checkpoint to resume from", path.string()));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string bytes = buffer.str();
+  const std::size_t header = sizeof(magic) + sizeof(std::uint32_t) + sizeof(std::uint64_t);
+  if (bytes.size() < header + sizeof(std::uint64_t) ||
+      std::memcmp(bytes.data(), magic, sizeof(magic)) != 0)
+    throw CheckpointError(fmt::format("{}: not a slamsph checkpoint", path.string()));
+  std::uint32_t version;
+  std::uint64_t size, checksum;
+  std::memcpy(&version, bytes.data() + sizeof(magic), sizeof(version));
+  std::memcpy(&size, bytes.data() + sizeof(magic) + sizeof(version), sizeof(size));
+  if (version != checkpoint_format_version)
+    throw CheckpointError(fmt::format("{}: checkpoint format version {} (this slamsph reads {})",
+                                      path.string(), version, checkpoint_format_version));
+  if (size != bytes.size() - header - sizeof(checksum))
+    throw CheckpointError(fmt::format("{}: checkpoint is truncated", path.string()));
+  std::memcpy(&checksum, bytes.data() + header + size, sizeof(checksum));
+  if (checksum != fnv1a(bytes.data() + header, size))
+    throw CheckpointError(
+        fmt::format("{}: checkpoint checksum mismatch (file damaged)", path.string()));
+
+  Reader r(bytes, header, header + size);
+  Checkpoint c;
+  c.case_fingerprint = r.get<std::uint64_t>();
+  c.clock.time = r.get<double>();
+  c.clock.step_count = r.get<std::uint64_t>();
+  c.clock.last_time_step = r.get<double>();
+  c.clock.initial_time_step = r.get<double>();
+  auto get = [&](auto& field) { r.get(field); };
+  fluid_fields(get, c.fluid);
+  solid_fields(get, c.solids);
+  const auto body_count = r.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < body_count; ++i) {
+    RigidBody<2> b;
+    b.name = r.get_string();
+    b.mass = r.get<double>();
+    b.position = r.get<Vec2>();
+    b.velocity = r.get<Vec2>();
+    b.velocity_predicted = r.get<Vec2>();
+    b.acceleration = r.get<Vec2>();
+    b.fluid_force = r.get<Vec2>();
+    b.free_axes = r.get<Vec2>();
+    b.held = r.get<std::uint8_t>() != 0;
+    b.local_lower = r.get<Vec2>();
+    b.local_upper = r.get<Vec2>();
+    b.column_spacing = r.get<double>();
+    c.bodies.push_back(b);
+  }
+  c.progress.rows_written = r.get<std::uint64_t>();
+  c.progress.frames_written = r.get<std::uint64_t>();
+  c.progress.checkpoints_written = r.get<std::uint64_t>();
+  c.progress.release_recorded = r.get<std::uint8_t>() != 0;
+  c.progress.release_state_json = r.get_string();
+  const auto frame_count = r.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < frame_count; ++i) {
+    const double time = r.get<double>();
+    c.progress.frames.emplace_back(time, r.get_string());
+  }
+  c.progress.timeseries_bytes = r.get<std::uint64_t>();
+  c.progress.wall_seconds = r.get<double>();
+  c.events.touchdown_speed = r.get_peak();
+  c.events.touchdown_gap = r.get<double>();
+  c.events.peak_acceleration = r.get_peak();
+  c.events.peak_pressure.resize(r.get<std::uint64_t>());
+  for (auto& peak : c.events.peak_pressure)
+    peak = r.get_peak();
+  c.events.peak_pressure_bottom.resize(r.get<std::uint64_t>());
+  for (auto& peak : c.events.peak_pressure_bottom)
+    peak = r.get_peak();
+  c.events.max_air_speed = r.get_peak();
+  c.events.max_penetrations = r.get<std::uint64_t>();
+  if (!r.at_end())
+    throw CheckpointError(fmt::format("{}: checkpoint has trailing data", path.string()));
+  return c;
+}
+
+} // namespace slamsph
