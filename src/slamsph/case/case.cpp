@@ -282,6 +282,7 @@ void resolve_and_validate(Case& c) {
   v.within("time.acceleration_factor", c.acceleration_factor, 0.0, 1.0);
   v.within("output.interval", c.output_interval, 1e-9, 1e3);
   v.within("output.snapshot_interval", c.snapshot_interval, 0.0, 1e3);
+  v.within("checks.min_solid_distance", c.min_solid_distance, 0.0, 3.0);
   v.within("output.checkpoint_interval", c.checkpoint_interval, 0.0, 1e3);
 
   if (c.water_enabled)

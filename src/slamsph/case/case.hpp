@@ -83,6 +83,9 @@ struct Case {
   std::vector<double> probe_positions{0.0, 0.05, 0.15, 0.20}; // distance from plate centre [m]
   double probe_half_width = 0.00275;                          // [m]
 
+  // [checks]
+  double min_solid_distance = 0.1; // in boundary spacings; 0 disables the check
+
   // Where each key came from ("file.toml:12" or "--set"); used in error messages.
   std::map<std::string, std::string> key_origin;
   std::set<std::string> explicit_keys;

@@ -96,6 +96,10 @@ const std::vector<KeySpec>& schema_table() {
       {"time.cfl", &Case::cfl, "-", "dt = cfl min(h / c_phase) (method.md §1.9).", nullptr},
       {"time.acceleration_factor", &Case::acceleration_factor, "-",
        "dt <= factor sqrt(h / max|a|); 0 disables the limit.", nullptr},
+      {"checks.min_solid_distance", &Case::min_solid_distance, "delta_b",
+       "A fluid particle closer than this to a solid particle stops the run with a report "
+       "(method.md §1.6 guard); 0 disables the check.",
+       nullptr},
       {"output.interval", &Case::output_interval, "s", "Interval between timeseries.csv rows.",
        nullptr},
       {"output.snapshot_interval", &Case::snapshot_interval, "s",

@@ -23,6 +23,7 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.damping_end_time =
       std::min(-c.settle_time + c.damping_time, 0.0); // damping only while settling
   s.damping_rate = c.damping_rate;
+  s.min_solid_distance = c.min_solid_distance * c.boundary_spacing();
   return s;
 }
 
@@ -189,8 +190,10 @@ void Solver<Dim>::compute_fluid_rates() {
   const auto& kernel = kernel_;
   const auto& boundary = settings_.boundary;
   const Vec<Dim> gravity = settings_.gravity;
+  const double closest_squared = settings_.min_solid_distance * settings_.min_solid_distance;
+  std::size_t first_too_close = n; // lowest index, so the report does not depend on threads
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) reduction(min : first_too_close)
   for (std::size_t a = 0; a < n; ++a) {
     const Vec<Dim> x_a = f.position[a];
     const Vec<Dim> v_a = f.velocity_predicted[a];
@@ -236,6 +239,7 @@ void Solver<Dim>::compute_fluid_rates() {
         const Vec<Dim> x_ak = x_a - s.position[k];
         const double r2 = dot(x_ak, x_ak);
         if (r2 >= support_squared) continue;
+        if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
         const double r = std::sqrt(r2);
         acceleration +=
             boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
@@ -249,6 +253,10 @@ void Solver<Dim>::compute_fluid_rates() {
     f.acceleration[a] = acceleration + gravity;
     f.density_rate[a] = density_rate;
   }
+  if (first_too_close < n)
+    fail_particle(first_too_close, fmt::format("came closer than {:.3g} m to a solid particle "
+                                               "(checks.min_solid_distance)",
+                                               settings_.min_solid_distance));
 }
 
 // Reaction on every solid particle: F_k = -sum_a m_a (f^BF_ak + f^BV_ak) (method.md §1.6-1.8),

@@ -35,6 +35,7 @@ struct SolverSettings {
   double release_time = 0.0;     // bodies are held before this time
   double damping_end_time = 0.0; // velocities are damped while t < this
   double damping_rate = 0.0;     // [1/s]
+  double min_solid_distance = 0; // a fluid particle closer than this to a solid stops the run [m]
 };
 
 SolverSettings<2> solver_settings(const Case& c);
