@@ -355,6 +355,11 @@ void resolve_and_validate(Case& c) {
                            0.5 * c.plate_width));
   }
 
+  if (c.point_probe_x.size() != c.point_probe_y.size())
+    v.fail("probes.point_y", fmt::format("has {} values for {} in probes.point_x",
+                                         c.point_probe_y.size(), c.point_probe_x.size()));
+  if (c.point_probe_x.size() > 1000) v.fail("probes.point_x", "more than 1000 point probes");
+
   // Refuse, before any allocation, a case whose particle count would exhaust memory.
   const double fluid_area = c.tank_width * c.tank_height();
   const double estimated_particles =

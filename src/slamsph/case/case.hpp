@@ -82,6 +82,8 @@ struct Case {
   // [probes]
   std::vector<double> probe_positions{0.0, 0.05, 0.15, 0.20}; // distance from plate centre [m]
   double probe_half_width = 0.00275;                          // [m]
+  std::vector<double> point_probe_x; // fluid point probes (kernel-interpolated pressure) [m]
+  std::vector<double> point_probe_y;
 
   // [checks]
   double min_solid_distance = 0.1; // in boundary spacings; 0 disables the check

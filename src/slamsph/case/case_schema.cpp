@@ -114,6 +114,12 @@ const std::vector<KeySpec>& schema_table() {
        "those of P1-P4 = [0, 0.05, 0.15, 0.20] that lie on the plate"},
       {"probes.half_width", &Case::probe_half_width, "m",
        "Half-width of each probe window (plate columns with |x - x_p| <= this).", nullptr},
+      {"probes.point_x", &Case::point_probe_x, "m",
+       "x of fluid point probes: Shepard-interpolated pressure over fluid particles, one column "
+       "each (pt1, pt2, ...).",
+       nullptr},
+      {"probes.point_y", &Case::point_probe_y, "m", "y of the fluid point probes (same length).",
+       nullptr},
   };
   return table;
 }

@@ -140,7 +140,7 @@ void write_checkpoint(const std::filesystem::path& path, std::uint64_t fingerpri
   w.put<std::uint64_t>(progress.frames.size());
   for (const auto& [time, file] : progress.frames)
     w.put(time), w.put(file);
-  w.put(progress.timeseries_bytes), w.put(progress.wall_seconds);
+  w.put(progress.timeseries_bytes), w.put(progress.wall_seconds), w.put(progress.closest_solid);
   w.put(events.touchdown_speed), w.put(events.touchdown_gap), w.put(events.peak_acceleration);
   w.put<std::uint64_t>(events.peak_pressure.size());
   for (const auto& peak : events.peak_pressure)
@@ -224,6 +224,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   }
   c.progress.timeseries_bytes = r.get<std::uint64_t>();
   c.progress.wall_seconds = r.get<double>();
+  c.progress.closest_solid = r.get<double>();
   c.events.touchdown_speed = r.get_peak();
   c.events.touchdown_gap = r.get<double>();
   c.events.peak_acceleration = r.get_peak();

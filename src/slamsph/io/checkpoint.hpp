@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -21,7 +22,7 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+inline constexpr std::uint32_t checkpoint_format_version = 2;
 
 /// Run-loop state that a resumed run needs to continue its output exactly.
 struct RunProgress {
@@ -33,6 +34,7 @@ struct RunProgress {
   std::vector<std::pair<double, std::string>> frames; // the .pvd entries
   std::uint64_t timeseries_bytes = 0;                 // length of timeseries.csv at the checkpoint
   double wall_seconds = 0.0;                          // run time before this process
+  double closest_solid = std::numeric_limits<double>::infinity(); // min since the last row [m]
 };
 
 struct Checkpoint {

@@ -52,9 +52,16 @@ ProbeReading read_plate_probes(const PlateProbes& probes, const Scene<2>& scene)
   return reading;
 }
 
-FluidReading read_fluid(const Scene<2>& scene) {
+FluidReading read_fluid(const Scene<2>& scene, double dp) {
   FluidReading r;
   const auto& f = scene.fluid;
+  // Column tops of the water, in dp-wide bins between x_low and x_high (3 dp off the walls).
+  double x_low = -1e300, x_high = 1e300;
+  if (scene.tank.present) {
+    x_low = scene.tank.inner_layer_lower[0] + 3.0 * dp;
+    x_high = scene.tank.inner_layer_upper[0] - 3.0 * dp;
+  }
+  std::map<long, double> column_top;
   std::size_t air_count = 0;
   for (std::size_t a = 0; a < f.size(); ++a) {
     const PhaseConstants& phase = scene.phase_of(f.phase[a]);
@@ -63,6 +70,16 @@ FluidReading read_fluid(const Scene<2>& scene) {
     if (f.phase[a] == Phase::water) {
       r.kinetic_water += kinetic;
       r.max_water_speed = std::max(r.max_water_speed, std::sqrt(speed2));
+      const Vec2& x = f.position[a];
+      bool under_body = false;
+      for (const auto& body : scene.bodies)
+        under_body =
+            under_body || (x[0] > body.lower()[0] - 3.0 * dp && x[0] < body.upper()[0] + 3.0 * dp);
+      if (x[0] > x_low && x[0] < x_high && !under_body) {
+        const long bin = static_cast<long>(std::floor(x[0] / dp));
+        auto [it, inserted] = column_top.try_emplace(bin, x[1]);
+        if (!inserted) it->second = std::max(it->second, x[1]);
+      }
     } else {
       r.kinetic_air += kinetic;
       if (std::sqrt(speed2) > r.max_air_speed) {
@@ -87,6 +104,22 @@ FluidReading read_fluid(const Scene<2>& scene) {
     if (through) ++r.penetrations;
   }
   if (air_count > 0) r.mean_air_gauge_pressure /= static_cast<double>(air_count);
+  if (!column_top.empty()) {
+    double sum = 0.0, low = 1e300, high = -1e300;
+    for (const auto& [bin, top] : column_top) {
+      sum += top;
+      low = std::min(low, top);
+      high = std::max(high, top);
+    }
+    r.water_level = sum / static_cast<double>(column_top.size()) + 0.5 * dp;
+    r.water_level_spread = high - low;
+  }
+  const auto& s = scene.solids;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (s.body[k] != tank_body) continue;
+    r.tank_force += s.force[k];
+    if (s.position[k][1] < 0.0) r.tank_bottom_force += s.force[k];
+  }
   for (const auto& body : scene.bodies)
     r.kinetic_bodies += 0.5 * body.mass * dot(body.velocity, body.velocity);
   return r;

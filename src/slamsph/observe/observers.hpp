@@ -37,8 +37,14 @@ struct FluidReading {
   Vec2 max_air_speed_location{};
   double mean_air_gauge_pressure = 0.0; // [Pa], of P(rho) at the current density
   std::size_t penetrations = 0; // fluid particles past the tank's inner layer or inside a body
+  // Water surface (or air-water interface) from the highest water particle of each dp-wide
+  // column, away from the side walls and the plate: mean (+ dp/2) and max - min of the column tops.
+  double water_level = 0.0;
+  double water_level_spread = 0.0;
+  Vec2 tank_force{};        // total force of the fluid on the tank [N/m]
+  Vec2 tank_bottom_force{}; // on the tank particles below the inner bottom face y = 0
 };
-FluidReading read_fluid(const Scene<2>& scene);
+FluidReading read_fluid(const Scene<2>& scene, double dp);
 
 /// Kernel-interpolated (Shepard-normalised) pressure at a point, over fluid particles only:
 /// p(x) = sum_b P_b W(x - x_b) V_b / sum_b W(x - x_b) V_b, V_b = m_b / rho_b. NaN if no neighbour.

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <limits>
 #include <unistd.h>
 
 namespace slamsph {
@@ -209,8 +210,13 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   }
   for (const char* name :
        {"ke_water [J/m]", "ke_air [J/m]", "ke_plate [J/m]", "max_air_speed [m/s]",
-        "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "dt [s]"})
+        "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "water_level [m]",
+        "water_level_spread [m]", "tank_force_x [N/m]", "tank_force_y [N/m]",
+        "tank_bottom_force_y [N/m]", "closest_solid [m]"})
     columns.emplace_back(name);
+  for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
+    columns.push_back(fmt::format("pt{} [Pa]", p + 1));
+  columns.emplace_back("dt [s]");
   const fs::path timeseries_path = out_dir / "timeseries.csv";
   TimeseriesWriter timeseries = options.resume ? TimeseriesWriter(timeseries_path, columns.size(),
                                                                   progress_state.timeseries_bytes)
@@ -236,11 +242,18 @@ RunResult run_case(const Case& c, const RunOptions& options) {
       row.insert(row.end(), reading.pressure.begin(), reading.pressure.end());
       row.insert(row.end(), reading.pressure_bottom.begin(), reading.pressure_bottom.end());
     }
-    row.insert(row.end(),
-               {fluid.kinetic_water, fluid.kinetic_air, fluid.kinetic_bodies, fluid.max_air_speed,
-                fluid.max_water_speed, fluid.mean_air_gauge_pressure,
-                static_cast<double>(fluid.penetrations), solver.last_time_step()});
+    row.insert(row.end(), {fluid.kinetic_water, fluid.kinetic_air, fluid.kinetic_bodies,
+                           fluid.max_air_speed, fluid.max_water_speed,
+                           fluid.mean_air_gauge_pressure, static_cast<double>(fluid.penetrations),
+                           fluid.water_level, fluid.water_level_spread, fluid.tank_force[0],
+                           fluid.tank_force[1], fluid.tank_bottom_force[1],
+                           std::isfinite(state.closest_solid) ? state.closest_solid : 0.0});
+    for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
+      row.push_back(interpolate_pressure(scene, c.smoothing_length(),
+                                         {c.point_probe_x[p], c.point_probe_y[p]}));
+    row.push_back(solver.last_time_step());
     timeseries.write_row(row);
+    state.closest_solid = std::numeric_limits<double>::infinity();
     ++state.rows_written;
   };
   auto write_frame = [&] {
@@ -267,7 +280,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         c.snapshot_interval > 0 && due(c.snapshot_interval, state.frames_written);
     const bool release_due = !state.release_recorded && solver.time() >= 0.0;
     if (row_due || frame_due || release_due) {
-      const FluidReading fluid = read_fluid(scene);
+      const FluidReading fluid = read_fluid(scene, c.dp);
       if (release_due) {
         state.release_recorded = true;
         release_state = {{"time", solver.time()},
@@ -304,6 +317,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         break;
       }
       solver.step(solver.next_time_step());
+      state.closest_solid = std::min(state.closest_solid, solver.closest_solid_distance());
       if (has_plate && !scene.bodies[0].held) {
         // Velocity and gap are at t^{n+1}; acceleration and forces at the mid-step t^{n+1/2}.
         const auto& plate = scene.bodies[0];

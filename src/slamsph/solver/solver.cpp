@@ -192,8 +192,9 @@ void Solver<Dim>::compute_fluid_rates() {
   const Vec<Dim> gravity = settings_.gravity;
   const double closest_squared = settings_.min_solid_distance * settings_.min_solid_distance;
   std::size_t first_too_close = n; // lowest index, so the report does not depend on threads
+  double closest_r2 = std::numeric_limits<double>::infinity();
 
-#pragma omp parallel for schedule(static) reduction(min : first_too_close)
+#pragma omp parallel for schedule(static) reduction(min : first_too_close, closest_r2)
   for (std::size_t a = 0; a < n; ++a) {
     const Vec<Dim> x_a = f.position[a];
     const Vec<Dim> v_a = f.velocity_predicted[a];
@@ -239,6 +240,7 @@ void Solver<Dim>::compute_fluid_rates() {
         const Vec<Dim> x_ak = x_a - s.position[k];
         const double r2 = dot(x_ak, x_ak);
         if (r2 >= support_squared) continue;
+        closest_r2 = std::min(closest_r2, r2);
         if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
         const double r = std::sqrt(r2);
         acceleration +=
@@ -253,6 +255,7 @@ void Solver<Dim>::compute_fluid_rates() {
     f.acceleration[a] = acceleration + gravity;
     f.density_rate[a] = density_rate;
   }
+  closest_solid_distance_ = std::sqrt(closest_r2);
   if (first_too_close < n)
     fail_particle(first_too_close, fmt::format("came closer than {:.3g} m to a solid particle "
                                                "(checks.min_solid_distance)",

@@ -65,6 +65,8 @@ public:
   Scene<Dim>& scene() { return scene_; }
   const SolverSettings<Dim>& settings() const { return settings_; }
   const WendlandC2<Dim>& kernel() const { return kernel_; }
+  /// Smallest fluid-solid particle distance of the last force pass (infinity if none in range).
+  double closest_solid_distance() const { return closest_solid_distance_; }
   SolverClock clock() const { return {time_, step_count_, last_time_step_, initial_time_step_}; }
   /// Restores a checkpointed state: the particles and bodies (assigned to scene()) and the clock.
   void restore_clock(const SolverClock& clock) {
@@ -102,6 +104,7 @@ private:
   double time_ = 0.0;
   double last_time_step_ = 0.0;
   double initial_time_step_ = 0.0;
+  double closest_solid_distance_ = std::numeric_limits<double>::infinity();
   std::uint64_t step_count_ = 0;
 };
 
