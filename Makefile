@@ -7,10 +7,12 @@ PYTHON := /usr/bin/python3
 BUILD_PACKAGES := cmake make g++ libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev \
                   libgtest-dev libbenchmark-dev
 DEMO_PACKAGES := python3-matplotlib
+# The case-loader fuzz target: clang with libFuzzer, and clang's OpenMP runtime.
+FUZZ_PACKAGES := clang libclang-rt-14-dev libomp-dev
 
 DEMO_RUN := runs/demo
 
-.PHONY: all deps demo-deps build test test-sanitize demo bench clean
+.PHONY: all deps demo-deps fuzz-deps build test test-sanitize test-fuzz validate validate-quick demo bench clean
 
 all: build
 
@@ -31,6 +33,9 @@ deps:
 demo-deps:
 	$(call install_missing,$(DEMO_PACKAGES))
 
+fuzz-deps:
+	$(call install_missing,$(FUZZ_PACKAGES))
+
 build: deps
 	cmake --preset release
 	cmake --build --preset release -j $(JOBS)
@@ -44,6 +49,20 @@ test-sanitize: deps
 	cmake --build --preset sanitize -j $(JOBS)
 	ctest --preset sanitize
 
+# The case loader fuzzed with libFuzzer (+ ASan/UBSan) for a bounded time (60 s).
+test-fuzz: deps fuzz-deps
+	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSLAMSPH_FUZZ=ON -DSLAMSPH_BUILD_BENCH=OFF
+	cmake --build build-fuzz -j $(JOBS) --target slamsph slamsph_case_fuzz
+	ctest --test-dir build-fuzz -L fuzz --output-on-failure
+
+# The validation suite (docs/validation.md): quick = coarse set for CI, full = the committed page.
+validate-quick: build demo-deps
+	$(PYTHON) scripts/validate.py --quick --jobs 2
+
+validate: build demo-deps
+	$(PYTHON) scripts/validate.py
+
 # The default air-cushion case (P45 with air) at a coarse resolution, then its plots.
 demo: build demo-deps
 	./$(BUILD_DIR)/slamsph run cases/plate_drop.toml --set resolution.dp=0.01 --out $(DEMO_RUN) --force
@@ -54,4 +73,4 @@ bench: build
 	./$(BUILD_DIR)/bench/bench_plate_drop
 
 clean:
-	rm -rf $(BUILD_DIR) build-sanitize
+	rm -rf $(BUILD_DIR) build-sanitize build-fuzz

@@ -97,6 +97,8 @@ TEST(Case, BadOverridesAreRefused) {
   EXPECT_NE(error_of(p45, {"plate.width"}).find("key=value"), std::string::npos);
 }
 
-TEST(Case, DeepNestingIsRefused) {
-  EXPECT_NE(error_of("[a.b.c.d.e]\nx = 1\n").find("nested too deeply"), std::string::npos);
+TEST(Case, UnknownSectionsAndTablesAtKeysAreRefused) {
+  EXPECT_NE(error_of("[a.b.c.d.e]\nx = 1\n").find("unknown section [a]"), std::string::npos);
+  EXPECT_NE(error_of("[plate.width]\n").find("got a table"), std::string::npos);
+  EXPECT_NE(error_of("[plate.a.b.c]\nx = 1\n").find("unknown section [plate.a]"), std::string::npos);
 }

@@ -16,8 +16,6 @@ namespace slamsph {
 
 namespace {
 
-constexpr int max_table_depth = 4;
-
 std::string node_location(const std::string& source, const toml::node& node) {
   const auto& begin = node.source().begin;
   if (begin.line == 0) return source;
@@ -122,18 +120,31 @@ void assign(Case& c, const KeySpec& spec, const toml::node& node, const std::str
   c.key_origin[spec.name] = where;
 }
 
+/// True if `dotted` is the section of at least one key ("plate" for "plate.width").
+bool is_section(const std::string& dotted) {
+  for (const auto& spec : case_schema()) {
+    const std::string name = spec.name;
+    if (name.size() > dotted.size() && name.compare(0, dotted.size(), dotted) == 0 &&
+        name[dotted.size()] == '.')
+      return true;
+  }
+  return false;
+}
+
 void load_table(Case& c, const toml::table& table, const std::string& prefix,
-                const std::string& source, int depth) {
+                const std::string& source) {
   for (const auto& [key, node] : table) {
     const std::string dotted =
         prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     const std::string where = node_location(source, node);
     if (const toml::table* sub = node.as_table()) {
-      if (depth + 1 >= max_table_depth)
-        throw CaseError(fmt::format("{}: table '{}' is nested too deeply (no key of a case file "
-                                    "is more than two levels deep)",
-                                    where, dotted));
-      load_table(c, *sub, dotted, source, depth + 1);
+      if (const KeySpec* spec = find_key(dotted))
+        throw CaseError(fmt::format("{}: key '{}' expects {} ({}), got a table", where, dotted,
+                                    expected_text(spec->member), spec->unit));
+      if (!is_section(dotted))
+        throw CaseError(fmt::format("{}: unknown section [{}] (did you mean '{}'?)", where, dotted,
+                                    nearest_key(dotted)));
+      load_table(c, *sub, dotted, source); // depth is bounded: only schema sections recurse
       continue;
     }
     const KeySpec* spec = find_key(dotted);
@@ -187,7 +198,7 @@ Case load_parsed(const std::string& text, const std::string& source_name,
     throw CaseError(fmt::format("{}:{}:{}: TOML syntax error: {}", source_name, begin.line,
                                 begin.column, error.description()));
   }
-  load_table(c, table, "", source_name, 0);
+  load_table(c, table, "", source_name);
   for (const auto& text_override : overrides)
     apply_override(c, text_override);
   c.source_file = source_name;
@@ -258,7 +269,17 @@ void resolve_and_validate(Case& c) {
                                "0123456789_.-") != std::string::npos ||
       c.name[0] == '.')
     v.fail("case.name", "must be a non-empty name of letters, digits, '_', '-' and '.'");
+  if (c.name.size() > 100)
+    v.fail("case.name", fmt::format("is {} characters long (at most 100)", c.name.size()));
   v.within("resolution.dp", c.dp, 1e-5, 1.0);
+  if (is_set(c, "tank.width")) v.within("tank.width", c.tank_width, 0.0, 1000.0);
+  v.within("tank.lid_height", c.tank_lid_height, 0.0, 1000.0);
+  v.within("water.depth", c.water_depth, 0.0, 1000.0);
+  if (is_set(c, "water.width")) v.within("water.width", c.water_width, 0.0, 1000.0);
+  v.within("plate.width", c.plate_width, 0.0, 1000.0);
+  v.within("plate.thickness", c.plate_thickness, 0.0, 1000.0);
+  v.within("plate.drop_height", c.plate_drop_height, -1000.0, 1000.0);
+  v.within("plate.mass", c.plate_mass, -1e9, 1e9);
   v.within("resolution.h_over_dp", c.h_over_dp, 1.0, 4.0);
   v.within("tank.layers", c.tank_layers, 1, 10);
   v.within("tank.boundary_spacing_ratio", c.boundary_spacing_ratio, 1.0, 10.0);
@@ -333,6 +354,10 @@ void resolve_and_validate(Case& c) {
   }
   if (!is_set(c, "output.directory")) c.output_directory = "runs/" + c.name;
   if (c.output_directory.empty()) v.fail("output.directory", "must not be empty");
+  for (const auto& part : std::filesystem::path(c.output_directory))
+    if (part.string().size() > 255)
+      v.fail("output.directory", "has a path component longer than 255 bytes");
+  if (c.output_directory.size() > 4000) v.fail("output.directory", "is longer than 4000 bytes");
 
   // Consistency of the geometry.
   if (c.water_enabled && c.water_depth >= c.tank_height())

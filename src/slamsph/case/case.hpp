@@ -77,7 +77,8 @@ struct Case {
   double output_interval = 2e-4;     // timeseries row interval [s]
   double snapshot_interval = 0.01;   // VTK frame interval [s]; 0 disables frames
   double checkpoint_interval = 0.05; // [s] of simulated time; 0: only at the end and on a signal
-  std::string output_directory;      // default runs/<name>
+  std::string output_directory;    // default runs/<name>
+  bool water_front_columns = false; // timeseries columns water_front and water_column (dam break)
 
   // [probes]
   std::vector<double> probe_positions{0.0, 0.05, 0.15, 0.20}; // distance from plate centre [m]

@@ -108,6 +108,10 @@ const std::vector<KeySpec>& schema_table() {
        "Simulated time between checkpoints (checkpoint.bin, for --resume); 0: only at the end and "
        "when stopped by a signal.",
        nullptr},
+      {"output.water_front", &Case::water_front_columns, "-",
+       "Add timeseries columns water_front (largest x of bulk water, droplets more than 2 dp from "
+       "the bulk ignored) and water_column (highest bulk water within 2 dp of the leftmost water).",
+       nullptr},
       {"output.directory", &Case::output_directory, "-", "Run folder.", "runs/<case.name>"},
       {"probes.positions", &Case::probe_positions, "m",
        "Probe distances from the plate centre (strip-force pressure, method.md §1.10).",

@@ -216,6 +216,10 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     columns.emplace_back(name);
   for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
     columns.push_back(fmt::format("pt{} [Pa]", p + 1));
+  if (c.water_front_columns) {
+    columns.emplace_back("water_front [m]");
+    columns.emplace_back("water_column [m]");
+  }
   columns.emplace_back("dt [s]");
   const fs::path timeseries_path = out_dir / "timeseries.csv";
   TimeseriesWriter timeseries = options.resume ? TimeseriesWriter(timeseries_path, columns.size(),
@@ -251,6 +255,15 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
       row.push_back(interpolate_pressure(scene, c.smoothing_length(),
                                          {c.point_probe_x[p], c.point_probe_y[p]}));
+    if (c.water_front_columns) {
+      double leftmost = std::numeric_limits<double>::infinity();
+      for (std::size_t a = 0; a < scene.fluid.size(); ++a)
+        if (scene.fluid.phase[a] == Phase::water)
+          leftmost = std::min(leftmost, scene.fluid.position[a][0]);
+      const WaterFront front = read_water_front(scene, 2.0 * c.dp, leftmost, 2.0 * c.dp);
+      row.push_back(front.front_x);
+      row.push_back(front.column_height);
+    }
     row.push_back(solver.last_time_step());
     timeseries.write_row(row);
     state.closest_solid = std::numeric_limits<double>::infinity();

@@ -1,0 +1,472 @@
+#!/usr/bin/python3
+"""Validation suite: runs every case of cases/validation (and the shipped dam break and plate cases)
+with slamsph, compares with its published or analytical reference, and writes a report.
+
+  /usr/bin/python3 scripts/validate.py            full resolution: writes docs/validation.md and
+                                                 docs/validation/*.png (commit them)
+  /usr/bin/python3 scripts/validate.py --quick    coarse resolutions and short runs for CI: writes
+                                                 build/validation-quick/report.md; exits non-zero
+                                                 when a case's PASS/FAIL differs from its
+                                                 documented expectation
+  --only NAME[,NAME]   run only these cases      --jobs N   parallel runs (default 1)
+
+The script only runs slamsph and reads its timeseries.csv / summary.json: it computes no physics
+except the references themselves (analytical formulas, tabulated data, the squeeze-film ODE).
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import math
+import os
+import pathlib
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+SLAMSPH = pathlib.Path(os.environ.get("SLAMSPH", ROOT / "build" / "slamsph"))
+G = 9.81
+RHO_W, RHO_A = 1000.0, 1.29
+
+# Martin & Moyce (1952), n^2 = 2 (method.md §3 case 3)
+MM_FRONT = [(0.41, 1.11), (0.84, 1.22), (1.19, 1.44), (1.43, 1.67), (1.63, 1.89), (1.83, 2.11),
+            (1.98, 2.33), (2.20, 2.56), (2.32, 2.78), (2.51, 3.00), (2.65, 3.22), (2.83, 3.44),
+            (2.98, 3.67), (3.11, 3.89), (3.33, 4.11)]
+MM_HEIGHT = [(0.56, 0.94), (0.77, 0.89), (0.93, 0.83), (1.08, 0.78), (1.28, 0.72), (1.46, 0.67),
+             (1.66, 0.61), (1.84, 0.56), (2.00, 0.50), (2.21, 0.44), (2.45, 0.39), (2.70, 0.33),
+             (3.06, 0.28)]
+KO_FRONT = [(0.381, 1.111), (0.769, 1.252), (1.153, 1.505), (1.537, 1.892), (1.935, 2.241),
+            (2.323, 2.615), (2.719, 3.003), (3.096, 3.624)]
+
+
+def read_run(folder):
+    with open(folder / "timeseries.csv", newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        rows = [r for r in reader if len(r) == len(header)]
+    data = {name.split(" ")[0]: [float(r[i]) for r in rows] for i, name in enumerate(header)}
+    summary = json.loads((folder / "summary.json").read_text())
+    return data, summary
+
+
+def interpolate(ts, vs, t):
+    for i in range(1, len(ts)):
+        if ts[i] >= t:
+            w = (t - ts[i - 1]) / (ts[i] - ts[i - 1]) if ts[i] > ts[i - 1] else 0.0
+            return vs[i - 1] + w * (vs[i] - vs[i - 1])
+    return vs[-1]
+
+
+class Metric:
+    def __init__(self, name, value, limit_text, passed, unit=""):
+        self.name, self.value, self.limit_text, self.passed, self.unit = name, value, limit_text, passed, unit
+
+
+# ---------------------------------------------------------------- cases
+class Case:
+    """One validation case: its runs, reference, metrics and plot."""
+    name = ""
+    title = ""
+    reference = ""
+    # Metrics (by name prefix) documented to fail in the quick (CI) set, with the reason in the
+    # case's `known`. CI fails when any other metric fails, or when a documented failure passes
+    # (it must then be re-examined and this list updated).
+    known_quick_failures = ()
+    known = ""
+    full_only = False
+
+    def runs(self, quick):  # -> {label: (case file, [overrides])}
+        raise NotImplementedError
+
+    def evaluate(self, results, quick, plot_path):  # -> (list[Metric], notes)
+        raise NotImplementedError
+
+
+class Hydrostatic(Case):
+    known_quick_failures = ("P(y = 0.5 m)", "free-surface drift")
+    known = ("At dp = 0.01 the column settles about 0.8 dp onto the bottom boundary layers (the "
+             "boundary-force stand-off shrinks from 1 dp to about 0.3 dp under the hydrostatic "
+             "load, method.md §1.6) and the pressure near the surface follows the settled level; "
+             "the spec's independent implementation saw the same (method.md §5.5).")
+    name = "hydrostatic"
+    title = "Hydrostatic tank, water only"
+    reference = ("Exact: P = ρg(H − y), bottom force = water weight (method.md §3 case 1). "
+                 "Tolerances of the spec: pressure at y = 0.1–0.5 m within 3 %, free-surface drift "
+                 "< 0.5 dp, no fluid particle within 0.2 Δb of a boundary particle; bottom force "
+                 "within 2 % of the weight (the spec's independent implementation: 0.85 %).")
+
+    def runs(self, quick):
+        sets = ["resolution.dp=0.01"] if quick else ["resolution.dp=0.0033"]
+        return {"": ("cases/validation/hydrostatic.toml", sets)}
+
+    def evaluate(self, results, quick, plot_path):
+        data, summary = results[""]
+        dp = 0.01 if quick else 0.0033
+        tol = 0.05 if quick else 0.03
+        t = data["t"]
+        last = [i for i, ti in enumerate(t) if ti >= t[-1] - 0.25]  # last 0.25 s, averaged
+        level0 = round(0.6 / dp) * dp
+        metrics = []
+        errors = []
+        for k, y in enumerate([0.1, 0.2, 0.3, 0.4, 0.5]):
+            p = sum(data[f"pt{k + 1}"][i] for i in last) / len(last)
+            exact = RHO_W * G * (level0 - y)
+            errors.append((y, p, exact))
+            metrics.append(Metric(f"P(y = {y} m) / exact − 1", p / exact - 1, f"|·| ≤ {tol:.0%}",
+                                  abs(p / exact - 1) <= tol))
+        water = summary["particles"]["water"]
+        weight = water * RHO_W * dp * dp * G
+        bottom = -sum(data["tank_bottom_force_y"][i] for i in last) / len(last)
+        metrics.append(Metric("bottom force / weight − 1", bottom / weight - 1, "|·| ≤ 2 %",
+                              abs(bottom / weight - 1) <= 0.02))
+        drift = data["water_level"][-1] - level0
+        metrics.append(Metric("free-surface drift / dp", drift / dp, "|·| < 0.5",
+                              abs(drift / dp) < 0.5))
+        after_settle = [i for i, ti in enumerate(t) if ti >= 0.0]
+        closest = min(data["closest_solid"][i] for i in after_settle)
+        db = dp / 3
+        metrics.append(Metric("closest fluid–solid distance / Δb", closest / db, "> 0.2",
+                              closest / db > 0.2))
+        metrics.append(Metric("penetrations", summary["max_penetrations"], "0",
+                              summary["max_penetrations"] == 0))
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
+        ys = [e[0] for e in errors]
+        a1.plot([e[2] for e in errors], ys, "k-", label="ρg(H − y)")
+        a1.plot([e[1] for e in errors], ys, "o", label="slamsph (kernel-averaged)")
+        a1.set_xlabel("pressure [Pa]"), a1.set_ylabel("y [m]"), a1.legend()
+        a2.plot(t, [-f for f in data["tank_bottom_force_y"]], lw=1, label="bottom force")
+        a2.axhline(weight, color="k", ls="--", lw=0.8, label="water weight")
+        a2.set_xlabel("t [s] (damped settling before 0)"), a2.set_ylabel("N/m"), a2.legend()
+        return metrics, fig
+
+class HydrostaticAir(Case):
+    known_quick_failures = ("P(y = 0.5 m)", "interface column-top spread", "max water speed",
+                            "max air speed")
+    known = ("At dp = 0.01 the settled surface is 0.8 dp low (as without air), the interface "
+             "column tops spread over about 2 dp and spurious speeds of 0.04–0.05 m/s remain after "
+             "0.5 s of settling (issue: air-phase fidelity).")
+    name = "hydrostatic_air"
+    title = "Hydrostatic tank, water with air above"
+    reference = ("Exact: P = ρg(H − y) in the water, zero air gauge pressure, fluid at rest "
+                 "(method.md §3 case 1). Tolerances: water pressure within 3 % at y = 0.1–0.5 m, "
+                 "interface flat to 0.5 dp (column tops within ±0.5 dp), mean air gauge pressure "
+                 "within ±50 Pa (issue: air phase; the spec says ±100 Pa), spurious water and air "
+                 "speeds below 1 % of √(gH) = 0.024 m/s, all after settling.")
+
+    def runs(self, quick):
+        sets = ["resolution.dp=0.01"] if quick else ["resolution.dp=0.005"]
+        return {"": ("cases/validation/hydrostatic_air.toml", sets)}
+
+    def evaluate(self, results, quick, plot_path):
+        data, summary = results[""]
+        dp = 0.01 if quick else 0.005
+        tol = 0.05 if quick else 0.03
+        t = data["t"]
+        last = [i for i, ti in enumerate(t) if ti >= t[-1] - 0.1]
+        level0 = round(0.6 / dp) * dp
+        metrics = []
+        for k, y in enumerate([0.1, 0.3, 0.5]):
+            col = f"pt{[0.1, 0.2, 0.3, 0.4, 0.5].index(y) + 1}"
+            p = sum(data[col][i] for i in last) / len(last)
+            exact = RHO_W * G * (level0 - y)
+            metrics.append(Metric(f"P(y = {y} m) / exact − 1", p / exact - 1, f"|·| ≤ {tol:.0%}",
+                                  abs(p / exact - 1) <= tol))
+        after = [i for i, ti in enumerate(t) if ti >= 0.0]
+        spread = max(data["water_level_spread"][i] for i in after)
+        metrics.append(Metric("interface column-top spread / dp (max after settling)", spread / dp,
+                              "≤ 1 (±0.5 dp)", spread / dp <= 1.0))
+        p_air = [data["mean_air_pressure"][i] for i in after]
+        worst = max(p_air, key=abs)
+        metrics.append(Metric("mean air gauge pressure (worst after settling)", worst, "|·| ≤ 50 Pa",
+                              abs(worst) <= 50, "Pa"))
+        vw = max(data["max_water_speed"][i] for i in after)
+        va = max(data["max_air_speed"][i] for i in after)
+        metrics.append(Metric("max water speed after settling", vw, "< 0.024 m/s", vw < 0.024, "m/s"))
+        metrics.append(Metric("max air speed after settling", va, "< 0.024 m/s", va < 0.024, "m/s"))
+        metrics.append(Metric("penetrations", summary["max_penetrations"], "0",
+                              summary["max_penetrations"] == 0))
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
+        a1.plot(t, data["mean_air_pressure"], lw=1)
+        a1.axhspan(-50, 50, color="g", alpha=0.15, label="±50 Pa")
+        a1.set_xlabel("t [s]"), a1.set_ylabel("mean air gauge pressure [Pa]"), a1.legend()
+        a2.semilogy(t, data["max_water_speed"], lw=1, label="max water speed")
+        a2.semilogy(t, data["max_air_speed"], lw=1, label="max air speed")
+        a2.axhline(0.024, color="k", ls="--", lw=0.8, label="1 % of √(gH)")
+        a2.set_xlabel("t [s]"), a2.set_ylabel("m/s"), a2.legend()
+        return metrics, fig
+
+
+class AirDrop(Case):
+    name = "air_drop"
+    title = "Plate falling through air only"
+    reference = ("Expectation V = −g t (method.md §3 case 2): physical drag (C_D ≈ 2) is below 0.3 % "
+                 "of the weight at 1.4 m/s. Pass: V within 1 % of g t, and the mean drag (M(a + g)) "
+                 "below 1 % of the weight, from 0.1 s after release until the plate is 2B above the floor.")
+    known_quick_failures = ("max |V/(−g t) − 1|", "mean drag")
+    known = ("The air's artificial viscosity (ν_A = α h c_A / 8, about 10⁴ × real air) gives the "
+             "plate a drag of several % of its weight (method.md §5.3; issue: air-phase fidelity).")
+
+    def runs(self, quick):
+        sets = ["resolution.dp=0.02"] if quick else ["resolution.dp=0.005"]
+        return {"": ("cases/validation/air_drop.toml", sets)}
+
+    def evaluate(self, results, quick, plot_path):
+        data, summary = results[""]
+        t, v, gap = data["t"], data["plate_velocity"], data["plate_gap"]
+        window = [i for i, ti in enumerate(t) if ti >= 0.1 and gap[i] >= 0.9]
+        err = max(abs(v[i] / (-G * t[i]) - 1) for i in window)
+        drag = sum(data["plate_specific_force"][i] for i in window) / len(window) / G
+        metrics = [Metric("max |V/(−g t) − 1|", err, "≤ 1 %", err <= 0.01),
+                   Metric("mean drag / weight", drag, "≤ 1 %", drag <= 0.01)]
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
+        a1.plot(t, v, lw=1, label="slamsph")
+        a1.plot(t, [-G * max(ti, 0) for ti in t], "k--", lw=0.8, label="−g t")
+        a1.set_xlabel("t [s]"), a1.set_ylabel("plate velocity [m/s]"), a1.legend()
+        a2.plot(t, [f / G * 100 for f in data["plate_specific_force"]], lw=1)
+        a2.axhline(1.0, color="r", ls="--", lw=0.8, label="1 % of weight")
+        a2.set_xlabel("t [s]"), a2.set_ylabel("drag / weight [%]"), a2.legend()
+        return metrics, fig
+
+
+def squeeze_model(M, B, rho, h0, dt=1e-6):
+    """Quasi-1D inviscid squeeze film (docs/method.md §3): integrates
+    (M + (2/3) rho L^3/h) dV/dt = M g - (4/3) rho L^3 V^2 / h^2 from rest at gap h0 (V downward)."""
+    L = 0.5 * B
+    h, V, t = h0, 0.0, 0.0
+    best = (0.0, h0, 0.0)
+    while h > 1e-5:
+        a = (M * G - (4.0 / 3.0) * rho * L ** 3 * V * V / (h * h)) / (M + (2.0 / 3.0) * rho * L ** 3 / h)
+        V += a * dt
+        h -= V * dt
+        t += dt
+        if V > best[0]:
+            best = (V, h, t)
+        elif V < 0.5 * best[0]:
+            break
+    return best  # (peak speed, gap at the peak, time)
+
+
+class SqueezeFloor(Case):
+    name = "squeeze_floor"
+    title = "Plate dropped through air onto a rigid floor (squeeze film)"
+    reference = ("Quasi-1D inviscid incompressible squeeze-film model (docs/method.md §3): peak "
+                 "plate speed and the gap at which it occurs; edge air speed u* = √(3σg/(2ρ_A)) "
+                 "= 39.8 m/s. Issue requirement at dp = 0.0033: peak speed within 5 % for B = 0.45.")
+    full_only = True
+
+    def runs(self, quick):
+        return {"": ("cases/validation/squeeze_floor.toml", ["resolution.dp=0.0033"])}
+
+    def evaluate(self, results, quick, plot_path):
+        data, summary = results[""]
+        peak_model, gap_model, _ = squeeze_model(62.5, 0.45, RHO_A, 0.1)
+        td = summary["touchdown"]
+        err = td["speed"] / peak_model - 1
+        metrics = [Metric("peak speed / model − 1", err, "|·| ≤ 5 %", abs(err) <= 0.05),
+                   Metric("gap at peak speed (SPH)", td["gap"], f"model {gap_model * 1e3:.1f} mm", True, "m")]
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        ax.plot(data["plate_gap"], [-v for v in data["plate_velocity"]], lw=1, label="slamsph")
+        ax.axhline(peak_model, color="k", ls="--", lw=0.8, label=f"model peak {peak_model:.3f} m/s")
+        ax.set_xlabel("gap above floor [m]"), ax.set_ylabel("descent speed [m/s]"), ax.set_xlim(0, 0.1)
+        ax.legend()
+        return metrics, fig
+
+
+class DamBreak(Case):
+    name = "dam_break"
+    title = "Dam break, water only"
+    reference = ("Martin & Moyce (1952) front Z = x/a and column height H/(2a) against "
+                 "T = t√(2g/a), and Koshizuka & Oka (1996) (method.md §3 case 3). Pass: Z(T) and "
+                 "H(T) within 10 % of Martin & Moyce for T ≤ 3.")
+    known_quick_failures = ("front", "column")
+    known = ("With the paper's α = 0.5 (ν = α h c / 8 ≈ 0.02–0.04 m²/s, a Reynolds number of order "
+             "20–50) the collapse is strongly viscous: the front lags Martin & Moyce and the column "
+             "falls away from the wall, which the boundary force holds 1–2 dp off.")
+
+    def runs(self, quick):
+        dp = 0.0125 if quick else 0.005
+        return {"": ("cases/dam_break.toml", [f"resolution.dp={dp}", "output.water_front=true",
+                                              "output.interval=0.002", "time.end=0.36"])}
+
+    def evaluate(self, results, quick, plot_path):
+        data, summary = results[""]
+        a, dp = 0.25, (0.0125 if quick else 0.005)
+        scale = math.sqrt(2 * G / a)
+        T = [ti * scale for ti in data["t"]]
+        x0 = data["water_front"][0]
+        Z = [1.0 + (x - x0) / a for x in data["water_front"]]
+        H = [(hc + 0.5 * dp) / (2 * a) for hc in data["water_column"]]
+        ez = max(abs(interpolate(T, Z, tm) / zm - 1) for tm, zm in MM_FRONT if tm <= 3)
+        eh = max(abs(interpolate(T, H, tm) / hm - 1) for tm, hm in MM_HEIGHT if tm <= 3)
+        metrics = [Metric("front: max |Z/Z_MM − 1|, T ≤ 3", ez, "≤ 10 %", ez <= 0.10),
+                   Metric("column: max |H/H_MM − 1|, T ≤ 3", eh, "≤ 10 %", eh <= 0.10)]
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
+        a1.plot(T, Z, lw=1, label="slamsph")
+        a1.plot(*zip(*MM_FRONT), "ks", ms=4, label="Martin & Moyce")
+        a1.plot(*zip(*KO_FRONT), "r^", ms=4, label="Koshizuka & Oka")
+        a1.set_xlabel("T = t √(2g/a)"), a1.set_ylabel("Z = front / a"), a1.set_xlim(0, 3.5), a1.legend()
+        a2.plot(T, H, lw=1, label="slamsph")
+        a2.plot(*zip(*MM_HEIGHT), "ks", ms=4, label="Martin & Moyce")
+        a2.set_xlabel("T"), a2.set_ylabel("H / 2a"), a2.set_xlim(0, 3.5), a2.legend()
+        return metrics, fig
+
+
+class PlateNoAir(Case):
+    name = "plate_no_air"
+    title = "Flat plate impact without air: acoustic bound"
+    reference = ("Acoustic (von Kármán-type) bound p ≤ ρ_W c_W V with the numerical c_W and the "
+                 "touch-down speed V (method.md §3 case 6). Pass: peak centre-probe pressure "
+                 "between 50 % and 100 % of the bound, for P45 and LS; no wall penetration.")
+    known_quick_failures = ("P45: peak P1", "LS: peak P1")
+    known = ("At dp = 0.02 the plate bottom is only 3 boundary rows thick and the impact is "
+             "smeared over 2h = 6 cm: the peak stays below half of the acoustic bound.")
+
+    def runs(self, quick):
+        dp = 0.02 if quick else 0.005
+        sets = [f"resolution.dp={dp}", "air.enabled=false", "output.snapshot_interval=0.05"]
+        return {"P45": ("cases/plate_drop.toml", sets), "LS": ("cases/lin_shieh.toml", sets)}
+
+    def evaluate(self, results, quick, plot_path):
+        metrics = []
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        for label, (data, summary) in results.items():
+            c_w = 10 * math.sqrt(2 * G * 0.1)
+            v = summary["touchdown"]["speed"]
+            bound = RHO_W * c_w * v
+            peak = summary["probes"][0]["peak"]["value"]
+            metrics.append(Metric(f"{label}: peak P1 / ρcV", peak / bound, "0.5 – 1.0",
+                                  0.5 <= peak / bound <= 1.0))
+            metrics.append(Metric(f"{label}: penetrations", summary["max_penetrations"], "0",
+                                  summary["max_penetrations"] == 0))
+            t = [ti * 1e3 for ti in data["t"]]
+            ax.plot(t, [p / bound for p in data["p1"]], lw=1, label=f"{label} P1 / ρcV")
+        ax.axhspan(0.5, 1.0, color="g", alpha=0.12, label="pass band")
+        ax.set_xlabel("t after release [ms]"), ax.set_ylabel("p / (ρ c V)"), ax.set_xlim(100, 200)
+        ax.legend()
+        return metrics, fig
+
+
+CASES = [Hydrostatic(), HydrostaticAir(), AirDrop(), SqueezeFloor(), DamBreak(), PlateNoAir()]
+
+
+# ---------------------------------------------------------------- driver
+def run_one(case_file, sets, out):
+    cmd = [str(SLAMSPH), "run", str(ROOT / case_file), "--out", str(out), "--force", "--quiet"]
+    for s in sets:
+        cmd += ["--set", s]
+    start = time.time()
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    return proc.returncode, proc.stderr[-2000:], time.time() - start
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--only", default="")
+    parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--no-run", action="store_true", help="re-evaluate the existing runs")
+    args = parser.parse_args()
+    quick = args.quick
+    only = set(filter(None, args.only.split(",")))
+    cases = [c for c in CASES if (not only or c.name in only) and not (quick and c.full_only)]
+    base = ROOT / "build" / ("validation-quick" if quick else "validation-full")
+    base.mkdir(parents=True, exist_ok=True)
+    plots = base if quick else ROOT / "docs" / "validation"
+    plots.mkdir(parents=True, exist_ok=True)
+
+    jobs = []
+    for case in cases:
+        for label, (case_file, sets) in case.runs(quick).items():
+            jobs.append((case, label, case_file, sets, base / (case.name + (f"_{label}" if label else ""))))
+    outcomes = {}
+    if args.no_run:
+        for case, label, cf, s, out in jobs:
+            ok = (out / "summary.json").exists() and json.loads((out / "summary.json").read_text())["status"] == "completed"
+            outcomes[(case.name, label)] = (0 if ok else 3, "", 0.0, out, cf, s)
+        jobs = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {pool.submit(run_one, cf, s, out): (case.name, label, out, cf, s)
+                   for case, label, cf, s, out in jobs}
+        for future in concurrent.futures.as_completed(futures):
+            name, label, out, cf, s = futures[future]
+            rc, err, seconds = future.result()
+            outcomes[(name, label)] = (rc, err, seconds, out, cf, s)
+            print(f"ran {name} {label}: exit {rc} in {seconds:.0f} s", flush=True)
+
+    lines = ["# slamsph validation", ""]
+    lines.append(("Quick (CI) set: coarse resolutions." if quick else
+                  "Full set, generated by `/usr/bin/python3 scripts/validate.py`.") +
+                 " Each section: the reference and its source, the run (case file, overrides, "
+                 "resolution, wall time), the metrics against their tolerances, and a plot.")
+    lines.append("")
+    summary_rows = []
+    unexpected = []
+    for case in cases:
+        runs = {label: outcomes[(case.name, label)] for label in case.runs(quick)}
+        failed_runs = {label: o for label, o in runs.items() if o[0] != 0}
+        if failed_runs:
+            metrics, fig = [Metric(f"run {label or case.name}", o[0], "exit 0", False)
+                            for label, o in failed_runs.items()], None
+        else:
+            results = {label: read_run(o[3]) for label, o in runs.items()}
+            metrics, fig = case.evaluate(results, quick, plots)
+        passed = all(m.passed for m in metrics)
+        status = "PASS" if passed else "FAIL"
+        if quick:
+            for m in metrics:
+                documented_failure = any(m.name.startswith(k) for k in case.known_quick_failures)
+                if m.passed == documented_failure:
+                    unexpected.append(f"{case.name}: '{m.name}' {'passes' if m.passed else 'fails'}"
+                                      f" ({m.value:.4g}, tolerance {m.limit_text}), documented to "
+                                      f"{'fail' if documented_failure else 'pass'}")
+        summary_rows.append((case, status))
+        lines += [f"## {case.title} (`{case.name}`): {status}", "", case.reference, ""]
+        if quick and case.known:
+            lines += [f"Documented failures of the quick set: {', '.join(case.known_quick_failures)}. "
+                      + case.known, ""]
+        for label, o in runs.items():
+            lines.append(f"- run{(' ' + label) if label else ''}: `slamsph run {o[4]} "
+                         + " ".join(f"--set {s}" for s in o[5]) + f"` — exit {o[0]}, {o[2]:.0f} s wall")
+            if o[0] != 0:
+                lines.append(f"  - stopped: `{o[1].strip().splitlines()[-1] if o[1].strip() else ''}`")
+        lines += ["", "| metric | value | tolerance | |", "| --- | --- | --- | --- |"]
+        for m in metrics:
+            value = f"{m.value:.4g}" + (f" {m.unit}" if m.unit else "")
+            lines.append(f"| {m.name} | {value} | {m.limit_text} | {'PASS' if m.passed else 'FAIL'} |")
+        lines.append("")
+        if fig is not None:
+            for ax in fig.axes:
+                ax.grid(alpha=0.3)
+            fig.suptitle(f"{case.title}: {status}", fontsize=10)
+            fig.tight_layout()
+            png = plots / f"{case.name}.png"
+            fig.savefig(png, dpi=90)
+            plt.close(fig)
+            rel = png.relative_to(ROOT / "docs") if not quick else png.name
+            lines += [f"![{case.name}]({rel})", ""]
+    table = ["| case | result |", "| --- | --- |"] + [f"| {c.title} | {s} |" for c, s in summary_rows]
+    lines[3:3] = table + [""]
+    report = base / "report.md" if quick else ROOT / "docs" / "validation.md"
+    report.write_text("\n".join(lines) + "\n")
+    print(f"report: {report}")
+    for c, s in summary_rows:
+        print(f"{s}  {c.name}")
+    if quick:
+        if unexpected:
+            print("unexpected results (a documented FAIL that passes must be re-examined too):")
+            for u in unexpected:
+                print("  " + u)
+        checked = sum(1 for _ in unexpected)
+        print(f"validation quick set: {len(summary_rows)} cases; {len(unexpected)} unexpected metric results")
+        return 1 if unexpected else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
