@@ -36,3 +36,13 @@ set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.s
 
 # Hostile input: adversarial case files, and (with SLAMSPH_FUZZ=ON and clang) a libFuzzer target.
 add_subdirectory(fuzz)
+
+# The validation suite's quick set (scripts/validate.py --quick): coarse runs of every validation
+# case against its reference, with the documented failures of the coarse set (docs/validation.md).
+find_program(SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SYSTEM_PYTHON)
+  add_test(NAME validation.quick_set
+           COMMAND ${SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/validate.py --quick --jobs 2)
+  set_tests_properties(validation.quick_set PROPERTIES LABELS validation-suite TIMEOUT 1500
+                       ENVIRONMENT "SLAMSPH=$<TARGET_FILE:slamsph>")
+endif()
