@@ -8,6 +8,7 @@ add_executable(slamsph_unit_tests
   unit/case_test.cpp
   unit/conservation_test.cpp
   unit/bodies_test.cpp
+  unit/viscosity_switch_test.cpp
 )
 target_link_libraries(slamsph_unit_tests PRIVATE slamsph_core GTest::gtest_main)
 gtest_discover_tests(slamsph_unit_tests PROPERTIES LABELS unit)

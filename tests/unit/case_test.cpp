@@ -100,5 +100,6 @@ TEST(Case, BadOverridesAreRefused) {
 TEST(Case, UnknownSectionsAndTablesAtKeysAreRefused) {
   EXPECT_NE(error_of("[a.b.c.d.e]\nx = 1\n").find("unknown section [a]"), std::string::npos);
   EXPECT_NE(error_of("[plate.width]\n").find("got a table"), std::string::npos);
-  EXPECT_NE(error_of("[plate.a.b.c]\nx = 1\n").find("unknown section [plate.a]"), std::string::npos);
+  EXPECT_NE(error_of("[plate.a.b.c]\nx = 1\n").find("unknown section [plate.a]"),
+            std::string::npos);
 }

@@ -7,8 +7,8 @@
 using namespace slamsph;
 
 namespace {
-const PhaseConstants water{1000.0, 14.0, 7.0, 0.0, 0.0};
-const PhaseConstants air{1.29, 200.4, 1.4, 0.0, 0.0};
+const PhaseConstants water{1000.0, 14.0, 7.0, 0.0, 0.0, 0.5};
+const PhaseConstants air{1.29, 200.4, 1.4, 0.0, 0.0, 0.5};
 } // namespace
 
 TEST(Eos, ZeroGaugePressureAtRestDensity) {

@@ -292,6 +292,10 @@ void resolve_and_validate(Case& c) {
   v.within("physics.air_gamma", c.air_gamma, 1.0, 20.0);
   v.within("physics.gravity", c.gravity, 0.0, 1000.0);
   v.within("physics.alpha", c.alpha, 0.0, 10.0);
+  if (!is_set(c, "physics.air_alpha")) c.air_alpha = c.alpha;
+  v.within("physics.air_alpha", c.air_alpha, 0.0, 10.0);
+  v.within("physics.alpha_min", c.alpha_min, 0.0, 10.0);
+  v.within("physics.switch_decay", c.switch_decay, 1e-3, 10.0);
   v.within("physics.epsilon", c.epsilon, 0.0, 1.0);
   v.positive("physics.boundary_coefficient", c.boundary_coefficient);
   v.within("physics.r_min_over_h", c.r_min_over_h, 1e-9, 0.5);

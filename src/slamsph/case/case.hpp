@@ -56,14 +56,18 @@ struct Case {
   double air_density = 1.29;
   double water_gamma = 7.0;
   double air_gamma = 1.4;
-  double water_sound_speed = 0.0;      // c_W [m/s], derived: 10 x free-fall speed
-  std::string sound_speed_rule = "ln"; // c_f = 1 + 2 log(rho_W / rho_A): ln | log10
-  double air_sound_speed_factor = 0.0; // c_f [-], derived from the rule
-  double alpha = 0.5;                  // artificial-viscosity coefficient
-  double epsilon = 0.08;               // interface-term coefficient
-  std::string viscosity = "all";       // all | approaching
-  double boundary_coefficient = 0.02;  // B_ak = coefficient c_a^2 / (m_a + m_k)
-  double r_min_over_h = 1e-3;          // guard on the 1/r of the boundary force
+  double water_sound_speed = 0.0;        // c_W [m/s], derived: 10 x free-fall speed
+  std::string sound_speed_rule = "ln";   // c_f = 1 + 2 log(rho_W / rho_A): ln | log10
+  double air_sound_speed_factor = 0.0;   // c_f [-], derived from the rule
+  double alpha = 0.5;                    // artificial-viscosity coefficient (water; air default)
+  double air_alpha = 0.5;                // derived: alpha
+  std::string viscosity_switch = "none"; // none | morris_monaghan
+  double alpha_min = 0.05;               // Morris & Monaghan (1997) switch floor
+  double switch_decay = 0.2;             // tau = h / (decay c)
+  double epsilon = 0.08;                 // interface-term coefficient
+  std::string viscosity = "all";         // all | approaching
+  double boundary_coefficient = 0.02;    // B_ak = coefficient c_a^2 / (m_a + m_k)
+  double r_min_over_h = 1e-3;            // guard on the 1/r of the boundary force
 
   // [time]
   double settle_time = 0.2;          // plate held, fluid relaxes; t runs from -settle_time to 0
@@ -77,8 +81,8 @@ struct Case {
   double output_interval = 2e-4;     // timeseries row interval [s]
   double snapshot_interval = 0.01;   // VTK frame interval [s]; 0 disables frames
   double checkpoint_interval = 0.05; // [s] of simulated time; 0: only at the end and on a signal
-  std::string output_directory;    // default runs/<name>
-  bool water_front_columns = false; // timeseries columns water_front and water_column (dam break)
+  std::string output_directory;      // default runs/<name>
+  bool water_front_columns = false;  // timeseries columns water_front and water_column (dam break)
 
   // [probes]
   std::vector<double> probe_positions{0.0, 0.05, 0.15, 0.20}; // distance from plate centre [m]

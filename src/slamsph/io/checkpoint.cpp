@@ -98,7 +98,7 @@ private:
 template <class Io, class Particles>
 void fluid_fields(Io& io, Particles& f) {
   io(f.position), io(f.velocity), io(f.velocity_predicted), io(f.acceleration), io(f.density),
-      io(f.density_mid), io(f.density_rate), io(f.pressure), io(f.phase), io(f.id);
+      io(f.density_mid), io(f.density_rate), io(f.pressure), io(f.alpha), io(f.phase), io(f.id);
 }
 
 template <class Io, class Particles>

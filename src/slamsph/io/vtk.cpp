@@ -34,7 +34,7 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
   const auto& s = scene.solids;
   const std::size_t n = f.size() + s.size();
   std::vector<double> points, velocity;
-  std::vector<double> pressure, density;
+  std::vector<double> pressure, density, alpha;
   std::vector<std::int32_t> kind;
   std::vector<std::int64_t> id, connectivity, offsets;
   points.reserve(3 * n);
@@ -44,6 +44,7 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
     velocity.insert(velocity.end(), {f.velocity[a][0], f.velocity[a][1], 0.0});
     pressure.push_back(tait_pressure(scene.phase_of(f.phase[a]), f.density[a]));
     density.push_back(f.density[a]);
+    alpha.push_back(f.alpha[a]);
     kind.push_back(f.phase[a] == Phase::water ? 0 : 1);
     id.push_back(f.id[a]);
   }
@@ -52,6 +53,7 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
     velocity.insert(velocity.end(), {s.velocity[k][0], s.velocity[k][1], 0.0});
     pressure.push_back(0.0);
     density.push_back(s.density[k]);
+    alpha.push_back(0.0);
     kind.push_back(s.body[k] < 0 ? 2 : 3 + s.body[k]);
     id.push_back(s.id[k]);
   }
@@ -64,6 +66,7 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
   point_data.add("Float64", "velocity", 3, velocity);
   point_data.add("Float64", "pressure", 1, pressure);
   point_data.add("Float64", "density", 1, density);
+  point_data.add("Float64", "alpha", 1, alpha);
   point_data.add("Int32", "kind", 1, kind);
   point_data.add("Int64", "id", 1, id);
   AppendedData rest;

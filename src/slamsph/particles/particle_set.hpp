@@ -4,6 +4,7 @@
 #include "slamsph/core/vec.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace slamsph {
@@ -23,6 +24,7 @@ struct FluidParticles {
   std::vector<double> density_mid; // rho^{n+1/2}
   std::vector<double> density_rate;
   std::vector<double> pressure; // P(rho^{n+1/2}) of the last force evaluation
+  std::vector<double> alpha;    // viscosity coefficient (constant per phase, or switched)
   std::vector<Phase> phase;
   std::vector<std::uint32_t> id; // stable identity across reorderings
 
@@ -37,6 +39,7 @@ struct FluidParticles {
     density_mid.push_back(rho);
     density_rate.push_back(0.0);
     pressure.push_back(0.0);
+    alpha.push_back(std::numeric_limits<double>::quiet_NaN()); // the solver sets the phase value
     phase.push_back(p);
     id.push_back(static_cast<std::uint32_t>(id.size()));
   }
@@ -107,6 +110,7 @@ void FluidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
   detail::permute(density_mid, order, ss);
   detail::permute(density_rate, order, ss);
   detail::permute(pressure, order, ss);
+  detail::permute(alpha, order, ss);
   detail::permute(phase, order);
   detail::permute(id, order);
 }

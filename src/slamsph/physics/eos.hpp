@@ -11,6 +11,7 @@ struct PhaseConstants {
   double polytropic_exponent; // gamma [-]
   double kinematic_viscosity; // nu = alpha h c / 8 [m^2/s] (method.md §1.4, A6)
   double particle_mass;       // rho_0 dp^Dim [kg/m in 2D]
+  double alpha;               // the phase's viscosity coefficient (the switch's maximum)
 
   /// B = rho_0 c^2 / gamma [Pa]
   double stiffness() const {

@@ -21,13 +21,15 @@ template <int Dim>
 std::array<PhaseConstants, phase_count> phase_constants(const Case& c) {
   const double h = c.smoothing_length();
   const double volume = std::pow(c.dp, Dim);
-  auto make = [&](double rho0, double sound_speed, double gamma) {
-    return PhaseConstants{rho0, sound_speed, gamma, c.alpha * h * sound_speed / 8.0, rho0 * volume};
+  auto make = [&](double rho0, double sound_speed, double gamma, double alpha) {
+    return PhaseConstants{rho0,          sound_speed, gamma, alpha * h * sound_speed / 8.0,
+                          rho0 * volume, alpha};
   };
   std::array<PhaseConstants, phase_count> phases{};
   phases[static_cast<int>(Phase::water)] =
-      make(c.water_density, c.water_sound_speed, c.water_gamma);
-  phases[static_cast<int>(Phase::air)] = make(c.air_density, c.air_sound_speed(), c.air_gamma);
+      make(c.water_density, c.water_sound_speed, c.water_gamma, c.alpha);
+  phases[static_cast<int>(Phase::air)] =
+      make(c.air_density, c.air_sound_speed(), c.air_gamma, c.air_alpha);
   return phases;
 }
 

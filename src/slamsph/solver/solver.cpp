@@ -24,6 +24,9 @@ SolverSettings<2> solver_settings(const Case& c) {
       std::min(-c.settle_time + c.damping_time, 0.0); // damping only while settling
   s.damping_rate = c.damping_rate;
   s.min_solid_distance = c.min_solid_distance * c.boundary_spacing();
+  s.viscosity_switch = c.viscosity_switch == "morris_monaghan";
+  s.alpha_min = c.alpha_min;
+  s.switch_decay = c.switch_decay;
   return s;
 }
 
@@ -40,6 +43,9 @@ Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
   if (max_sound_speed_ == 0.0)
     for (const auto& phase : scene_.phases)
       max_sound_speed_ = std::max(max_sound_speed_, phase.sound_speed);
+  for (std::size_t a = 0; a < scene_.fluid.size(); ++a)
+    if (!std::isfinite(scene_.fluid.alpha[a]))
+      scene_.fluid.alpha[a] = scene_.phase_of(scene_.fluid.phase[a]).alpha;
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
     if (time_ < settings_.release_time) body.held = true; // settling: bodies held until release
@@ -180,11 +186,11 @@ void Solver<Dim>::compute_fluid_rates() {
   const double support_squared = 4.0 * h * h;
   const double r_min = settings_.boundary.r_min;
   const double epsilon = settings_.epsilon;
-  std::array<double, phase_count> rest_density{}, sound_speed{}, nu{}, mass{};
+  std::array<double, phase_count> rest_density{}, sound_speed{}, nu_per_alpha{}, mass{};
   for (int p = 0; p < phase_count; ++p) {
     rest_density[p] = scene_.phases[p].rest_density;
     sound_speed[p] = scene_.phases[p].sound_speed;
-    nu[p] = scene_.phases[p].kinematic_viscosity;
+    nu_per_alpha[p] = h * scene_.phases[p].sound_speed / 8.0; // nu_i = alpha_i h c_i / 8
     mass[p] = scene_.phases[p].particle_mass;
   }
   const auto& kernel = kernel_;
@@ -201,6 +207,7 @@ void Solver<Dim>::compute_fluid_rates() {
     const double rho_a = f.density_mid[a];
     const double p_a = f.pressure[a];
     const int phase_a = static_cast<int>(f.phase[a]);
+    const double nu_a = f.alpha[a] * nu_per_alpha[phase_a];
     Vec<Dim> acceleration{};
     double density_rate = 0.0;
 
@@ -224,10 +231,10 @@ void Solver<Dim>::compute_fluid_rates() {
           bracket +=
               interface_term(epsilon, rest_density[phase_a], rest_density[phase_b], pressure_ab);
         if (!ApproachingOnly || v_dot_x < 0.0) {
+          const double nu_b = f.alpha[b] * nu_per_alpha[phase_b];
           const double viscosity_ratio =
-              phase_a == phase_b
-                  ? like_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b)
-                  : unlike_phase_viscosity_ratio(nu[phase_a], nu[phase_b], rho_a, rho_b);
+              phase_a == phase_b ? like_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b)
+                                 : unlike_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b);
           bracket += viscosity_term(viscosity_ratio, v_dot_x, std::max(r, r_min), h);
         }
         // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
@@ -247,7 +254,7 @@ void Solver<Dim>::compute_fluid_rates() {
             boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
         const Vec<Dim> v_ak = v_a - s.velocity[k];
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-          acceleration += boundary_viscous_force(boundary, kernel, nu[phase_a], rho_a, s.density[k],
+          acceleration += boundary_viscous_force(boundary, kernel, nu_a, rho_a, s.density[k],
                                                  s.mass[k], x_ak, v_ak, r);
       }
     });
@@ -273,10 +280,10 @@ void Solver<Dim>::compute_solid_reactions() {
   const std::size_t n = s.size();
   const double h = settings_.smoothing_length;
   const double support_squared = 4.0 * h * h;
-  std::array<double, phase_count> sound_speed{}, nu{}, mass{};
+  std::array<double, phase_count> sound_speed{}, nu_per_alpha{}, mass{};
   for (int p = 0; p < phase_count; ++p) {
     sound_speed[p] = scene_.phases[p].sound_speed;
-    nu[p] = scene_.phases[p].kinematic_viscosity;
+    nu_per_alpha[p] = h * scene_.phases[p].sound_speed / 8.0; // nu_i = alpha_i h c_i / 8
     mass[p] = scene_.phases[p].particle_mass;
   }
   const auto& kernel = kernel_;
@@ -298,8 +305,9 @@ void Solver<Dim>::compute_solid_reactions() {
             boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
         const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-          acceleration_a += boundary_viscous_force(boundary, kernel, nu[phase_a], f.density_mid[a],
-                                                   s.density[k], s.mass[k], x_ak, v_ak, r);
+          acceleration_a +=
+              boundary_viscous_force(boundary, kernel, f.alpha[a] * nu_per_alpha[phase_a],
+                                     f.density_mid[a], s.density[k], s.mass[k], x_ak, v_ak, r);
         force -= mass[phase_a] * acceleration_a;
       }
     });
@@ -330,12 +338,14 @@ void Solver<Dim>::kick_and_drift(double dt) {
   const double midpoint_time = time_ + half;
   const double damping =
       midpoint_time < settings_.damping_end_time ? std::exp(-settings_.damping_rate * dt) : 1.0;
+  const bool switched = settings_.viscosity_switch;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     f.velocity[a] = (f.velocity[a] + dt * f.acceleration[a]) * damping;
     f.position[a] += half * f.velocity[a];
     const double eps = dt * f.density_rate[a] / f.density_mid[a];
     f.density[a] *= (2.0 + eps) / (2.0 - eps);
+    if (switched) f.alpha[a] = switched_alpha(a, dt);
   }
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
@@ -345,6 +355,19 @@ void Solver<Dim>::kick_and_drift(double dt) {
     }
     place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
   }
+}
+
+// Viscosity switch (Morris & Monaghan 1997): d alpha/dt = -(alpha - alpha_min)/tau + S,
+// tau = h/(decay c), S = max(-div v, 0)(alpha_max - alpha) with -div v = D/rho (continuity)
+template <int Dim>
+double Solver<Dim>::switched_alpha(std::size_t a, double dt) const {
+  const auto& f = scene_.fluid;
+  const PhaseConstants& phase = scene_.phase_of(f.phase[a]);
+  const double alpha = f.alpha[a];
+  const double tau = settings_.smoothing_length / (settings_.switch_decay * phase.sound_speed);
+  const double compression = std::max(f.density_rate[a] / f.density_mid[a], 0.0);
+  const double rate = -(alpha - settings_.alpha_min) / tau + compression * (phase.alpha - alpha);
+  return std::clamp(alpha + dt * rate, std::min(settings_.alpha_min, phase.alpha), phase.alpha);
 }
 
 template <int Dim>

@@ -36,6 +36,9 @@ struct SolverSettings {
   double damping_end_time = 0.0; // velocities are damped while t < this
   double damping_rate = 0.0;     // [1/s]
   double min_solid_distance = 0; // a fluid particle closer than this to a solid stops the run [m]
+  bool viscosity_switch = false; // Morris & Monaghan (1997) per-particle alpha
+  double alpha_min = 0.05;
+  double switch_decay = 0.2;
 };
 
 SolverSettings<2> solver_settings(const Case& c);
@@ -89,6 +92,7 @@ private:
   void compute_solid_reactions();
   void compute_body_accelerations();
   void kick_and_drift(double dt);
+  double switched_alpha(std::size_t a, double dt) const;
   void check_state() const;
   [[noreturn]] void fail_particle(std::size_t a, const std::string& what) const;
 
