@@ -9,6 +9,7 @@ add_executable(slamsph_unit_tests
   unit/conservation_test.cpp
   unit/bodies_test.cpp
   unit/viscosity_switch_test.cpp
+  unit/diagnosis_test.cpp
 )
 target_link_libraries(slamsph_unit_tests PRIVATE slamsph_core GTest::gtest_main)
 gtest_discover_tests(slamsph_unit_tests PROPERTIES LABELS unit)
@@ -32,7 +33,12 @@ add_test(NAME cli.signals
 add_test(NAME cli.resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:slamsph>
                  ${PROJECT_SOURCE_DIR}/cases/plate_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_resume)
+add_test(NAME cli.failure_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/failure_report.sh $<TARGET_FILE:slamsph>
+                 ${PROJECT_SOURCE_DIR}/cases/validation/hydrostatic.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_failure_report)
 set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.signals cli.resume
+                     cli.failure_report
                      PROPERTIES LABELS cli)
 
 # Hostile input: adversarial case files, and (with SLAMSPH_FUZZ=ON and clang) a libFuzzer target.

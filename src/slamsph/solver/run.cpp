@@ -45,7 +45,7 @@ private:
   void (*previous_term_)(int) = SIG_DFL;
 };
 
-constexpr double fluid_bytes_per_particle = 130.0; // fields + sort scratch, see docs/method.md
+constexpr double fluid_bytes_per_particle = 140.0; // fields + sort scratch, see docs/method.md
 constexpr double solid_bytes_per_particle = 110.0;
 
 struct CaseFigures {
