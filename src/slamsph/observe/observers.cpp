@@ -3,6 +3,7 @@
 #include "slamsph/physics/kernel.hpp"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -125,8 +126,7 @@ FluidReading read_fluid(const Scene<2>& scene, double dp) {
   return r;
 }
 
-WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_x,
-                            double wall_band) {
+WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_band) {
   // Bin water particles in square cells of edge bulk_distance; a particle belongs to the bulk if
   // another water particle lies within bulk_distance (searched in the 3x3 neighbouring cells).
   const auto& f = scene.fluid;
@@ -135,8 +135,12 @@ WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double 
     return std::make_pair(static_cast<long>(std::floor(x[0] / bulk_distance)),
                           static_cast<long>(std::floor(x[1] / bulk_distance)));
   };
+  double wall_x = std::numeric_limits<double>::infinity(); // the leftmost water particle
   for (std::size_t a = 0; a < f.size(); ++a)
-    if (f.phase[a] == Phase::water) cells[cell_of(f.position[a])].push_back(a);
+    if (f.phase[a] == Phase::water) {
+      cells[cell_of(f.position[a])].push_back(a);
+      wall_x = std::min(wall_x, f.position[a][0]);
+    }
   WaterFront front{-1e300, 0.0};
   for (const auto& [cell, members] : cells)
     for (std::size_t a : members) {

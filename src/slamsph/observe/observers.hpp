@@ -52,13 +52,13 @@ double interpolate_pressure(const Scene<2>& scene, double smoothing_length, cons
 
 /// Water front and column height (dam break, method.md §3 case 3): the largest x of a water
 /// particle that has a water neighbour within `bulk_distance` (isolated droplets ignored), and the
-/// largest y of such a particle within `wall_band` of `wall_x`.
+/// largest y of such a particle within `wall_band` of the leftmost water particle (the boundary
+/// force holds a column 1-2 dp off the wall, so the column is read at the water's own left edge).
 struct WaterFront {
   double front_x = 0.0;
   double column_height = 0.0;
 };
-WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_x,
-                            double wall_band);
+WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_band);
 
 /// Peak and event tracking over the run, fed once per step after release.
 class EventTracker {

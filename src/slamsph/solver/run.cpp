@@ -256,11 +256,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
       row.push_back(interpolate_pressure(scene, c.smoothing_length(),
                                          {c.point_probe_x[p], c.point_probe_y[p]}));
     if (c.water_front_columns) {
-      double leftmost = std::numeric_limits<double>::infinity();
-      for (std::size_t a = 0; a < scene.fluid.size(); ++a)
-        if (scene.fluid.phase[a] == Phase::water)
-          leftmost = std::min(leftmost, scene.fluid.position[a][0]);
-      const WaterFront front = read_water_front(scene, 2.0 * c.dp, leftmost, 2.0 * c.dp);
+      const WaterFront front = read_water_front(scene, 2.0 * c.dp, 2.0 * c.dp);
       row.push_back(front.front_x);
       row.push_back(front.column_height);
     }
