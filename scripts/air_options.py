@@ -23,6 +23,7 @@ G = 9.81
 OPTION_SETS = {
     "default (alpha 0.5, all pairs)": [],
     "approaching-only viscosity": ["physics.viscosity=approaching"],
+    "air alpha 0.1": ["physics.air_alpha=0.1"],
     "air alpha 0.05": ["physics.air_alpha=0.05"],
     "Morris-Monaghan switch (alpha_min 0.05, decay 0.2)": ["physics.viscosity_switch=morris_monaghan"],
 

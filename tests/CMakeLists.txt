@@ -47,8 +47,11 @@ add_test(NAME cli.render
 add_test(NAME cli.tune_drop
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/tune_drop.sh $<TARGET_FILE:slamsph>
                  ${PROJECT_SOURCE_DIR}/cases/plate_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_tune_drop)
+add_test(NAME cli.energy_budget
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/energy_budget.sh $<TARGET_FILE:slamsph>
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cli_energy_budget)
 set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.signals cli.resume
-                     cli.failure_report cli.sweep cli.tune_drop cli.render
+                     cli.failure_report cli.sweep cli.tune_drop cli.render cli.energy_budget
                      PROPERTIES LABELS cli)
 
 # Hostile input: adversarial case files, and (with SLAMSPH_FUZZ=ON and clang) a libFuzzer target.

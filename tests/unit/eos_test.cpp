@@ -47,3 +47,12 @@ TEST(Eos, InternalEnergyIsConsistentWithPressure) {
     EXPECT_NEAR(du, expected, 1e-5 * std::abs(expected));
   }
 }
+
+TEST(Eos, PolytropicPowerAgreesWithPowForWholeAndFractionalExponents) {
+  // repeated squaring for whole exponents: within a few ulp of pow; fractional ones are pow itself
+  for (const double x : {0.97, 1.0, 1.00137, 1.3}) {
+    for (const double gamma : {1.0, 2.0, 7.0, 16.0})
+      EXPECT_NEAR(polytropic_power(x, gamma), std::pow(x, gamma), 1e-15 * std::pow(x, gamma));
+    EXPECT_EQ(polytropic_power(x, 1.4), std::pow(x, 1.4));
+  }
+}

@@ -7,15 +7,17 @@
 using namespace slamsph;
 
 TEST(FluidTerms, InterfaceTermVanishesForLikePhases) {
-  EXPECT_EQ(interface_term(0.08, 1000.0, 1000.0, 5.0), 0.0);
-  EXPECT_EQ(interface_term(0.08, 1.29, 1.29, -3.0), 0.0);
+  EXPECT_EQ(interface_term(interface_coefficient(0.08, 1000.0, 1000.0), 5.0), 0.0);
+  EXPECT_EQ(interface_term(interface_coefficient(0.08, 1.29, 1.29), -3.0), 0.0);
 }
 
 TEST(FluidTerms, InterfaceTermAcrossWaterAirIsEightPercent) {
   // density factor |(1000 - 1.29)/(1000 + 1.29)| = 0.99742 (method.md §1.4)
   const double bracket = 2.5;
-  EXPECT_NEAR(interface_term(0.08, 1000.0, 1.29, bracket), 0.08 * 0.99742 * bracket, 1e-5);
-  EXPECT_GT(interface_term(0.08, 1.29, 1000.0, -bracket), 0.0); // always repulsive
+  EXPECT_NEAR(interface_term(interface_coefficient(0.08, 1000.0, 1.29), bracket),
+              0.08 * 0.99742 * bracket, 1e-5);
+  EXPECT_GT(interface_term(interface_coefficient(0.08, 1.29, 1000.0), -bracket),
+            0.0); // always repulsive
 }
 
 TEST(FluidTerms, LikePhaseViscosityIsMonaghanSignalVelocityForm) {
@@ -25,8 +27,15 @@ TEST(FluidTerms, LikePhaseViscosityIsMonaghanSignalVelocityForm) {
   const double nu = alpha * h * c / 8.0;
   const double rho_a = 1001.0, rho_b = 1003.0, r = 0.004, v_dot_x = -0.002;
   const double pi_ab =
-      viscosity_term(like_phase_viscosity_ratio(nu, nu, rho_a, rho_b), v_dot_x, r, h);
+      viscosity_term(like_phase_viscosity_ratio(nu, nu, rho_a, rho_b), v_dot_x, r, 8.0 / h);
   EXPECT_NEAR(pi_ab, -alpha * c * (v_dot_x / r) / (0.5 * (rho_a + rho_b)), 1e-15);
+}
+
+TEST(FluidTerms, PressureTermFromInverseDensitiesIsMonaghanRafieeForm) {
+  // (P_a + P_b) / (rho_a rho_b), the multi-fluid form of paper eq. 3
+  const double p_a = 5890.0, p_b = 12.5, rho_a = 1000.6, rho_b = 1.2905;
+  EXPECT_NEAR(pressure_term(p_a, p_b, 1.0 / rho_a, 1.0 / rho_b), (p_a + p_b) / (rho_a * rho_b),
+              1e-14 * (p_a + p_b) / (rho_a * rho_b));
 }
 
 TEST(FluidTerms, UnlikePhaseViscosityIsHarmonicDynamicViscosity) {

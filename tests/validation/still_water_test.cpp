@@ -44,5 +44,5 @@ end = 0.0
     tank_force += scene.solids.force[k][1];
   const double weight = scene.count(Phase::water) * scene.phases[0].particle_mass * c.gravity;
   EXPECT_NEAR(-tank_force, weight, 0.05 * weight);
-  EXPECT_EQ(read_fluid(scene, c.dp).penetrations, 0u);
+  EXPECT_EQ(read_fluid(scene, c.dp, {0.0, -c.gravity}).penetrations, 0u);
 }

@@ -121,7 +121,7 @@ void write_checkpoint(const std::filesystem::path& path, std::uint64_t fingerpri
   w.put(fingerprint);
   const SolverClock clock = solver.clock();
   w.put(clock.time), w.put(clock.step_count), w.put(clock.last_time_step),
-      w.put(clock.initial_time_step);
+      w.put(clock.initial_time_step), w.put(clock.boundary_work);
   const Scene<2>& scene = solver.scene();
   auto put = [&](const auto& field) { w.put(field); };
   fluid_fields(put, scene.fluid);
@@ -192,6 +192,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.clock.step_count = r.get<std::uint64_t>();
   c.clock.last_time_step = r.get<double>();
   c.clock.initial_time_step = r.get<double>();
+  c.clock.boundary_work = r.get<double>();
   auto get = [&](auto& field) { r.get(field); };
   fluid_fields(get, c.fluid);
   solid_fields(get, c.solids);

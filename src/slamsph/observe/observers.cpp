@@ -53,7 +53,7 @@ ProbeReading read_plate_probes(const PlateProbes& probes, const Scene<2>& scene)
   return reading;
 }
 
-FluidReading read_fluid(const Scene<2>& scene, double dp) {
+FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity) {
   FluidReading r;
   const auto& f = scene.fluid;
   // Column tops of the water, in dp-wide bins between x_low and x_high (3 dp off the walls).
@@ -68,6 +68,8 @@ FluidReading read_fluid(const Scene<2>& scene, double dp) {
     const PhaseConstants& phase = scene.phase_of(f.phase[a]);
     const double speed2 = dot(f.velocity[a], f.velocity[a]);
     const double kinetic = 0.5 * phase.particle_mass * speed2;
+    r.potential_fluid -= phase.particle_mass * dot(gravity, f.position[a]);
+    r.internal_fluid += phase.particle_mass * tait_internal_energy(phase, f.density[a]);
     if (f.phase[a] == Phase::water) {
       r.kinetic_water += kinetic;
       r.max_water_speed = std::max(r.max_water_speed, std::sqrt(speed2));
@@ -120,8 +122,10 @@ FluidReading read_fluid(const Scene<2>& scene, double dp) {
     r.tank_force += s.force[k];
     if (s.position[k][1] < 0.0) r.tank_bottom_force += s.force[k];
   }
-  for (const auto& body : scene.bodies)
+  for (const auto& body : scene.bodies) {
     r.kinetic_bodies += 0.5 * body.mass * dot(body.velocity, body.velocity);
+    r.potential_bodies -= body.mass * dot(gravity, body.position);
+  }
   return r;
 }
 

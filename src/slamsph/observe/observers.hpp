@@ -32,6 +32,11 @@ struct FluidReading {
   double kinetic_water = 0.0; // [J/m]
   double kinetic_air = 0.0;   // [J/m]
   double kinetic_bodies = 0.0;
+  // Energy budget (method.md §1.10): sum m (-g . x) of fluids and bodies, measured from y = 0,
+  // and sum m u(rho) of the fluids with the Tait internal energy u (zero at rho_0).
+  double potential_fluid = 0.0;  // [J/m]
+  double internal_fluid = 0.0;   // [J/m]
+  double potential_bodies = 0.0; // [J/m]
   double max_water_speed = 0.0;
   double max_air_speed = 0.0;
   Vec2 max_air_speed_location{};
@@ -44,7 +49,7 @@ struct FluidReading {
   Vec2 tank_force{};        // total force of the fluid on the tank [N/m]
   Vec2 tank_bottom_force{}; // on the tank particles below the inner bottom face y = 0
 };
-FluidReading read_fluid(const Scene<2>& scene, double dp);
+FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity);
 
 /// The largest air-particle speed and where it is (zero speed when there is no air).
 struct AirSpeedReading {

@@ -19,10 +19,23 @@ struct PhaseConstants {
   }
 };
 
+// x^gamma, by repeated squaring when gamma is a whole number from 1 to 16 (water's 7: four
+// multiplications instead of a pow call), otherwise std::pow.
+inline double polytropic_power(double x, double gamma) {
+  const int whole = static_cast<int>(gamma);
+  if (whole < 1 || whole > 16 || static_cast<double>(whole) != gamma) return std::pow(x, gamma);
+  double result = 1.0, factor = x;
+  for (int bits = whole; bits != 0; bits >>= 1) {
+    if (bits & 1) result *= factor;
+    factor *= factor;
+  }
+  return result;
+}
+
 // Tait: P = rho_0 c^2 / gamma [ (rho / rho_0)^gamma - 1 ]
 inline double tait_pressure(const PhaseConstants& phase, double density) {
   return phase.stiffness() *
-         (std::pow(density / phase.rest_density, phase.polytropic_exponent) - 1.0);
+         (polytropic_power(density / phase.rest_density, phase.polytropic_exponent) - 1.0);
 }
 
 // Inverse Tait: rho = rho_0 (1 + P / B)^(1/gamma)

@@ -11,18 +11,23 @@ inline double continuity_term(double density_a, double volume_b, double v_ab_dot
   return density_a * volume_b * v_ab_dot_grad_w;
 }
 
-// Pressure term (paper eq. 3): (P_a + P_b) / (rho_a rho_b)
-inline double pressure_term(double pressure_a, double pressure_b, double density_a,
-                            double density_b) {
-  return (pressure_a + pressure_b) / (density_a * density_b);
+// Pressure term (paper eq. 3): (P_a + P_b) / (rho_a rho_b), from the particles' 1/rho (computed
+// once per particle and step, so the pair loop does not divide).
+inline double pressure_term(double pressure_a, double pressure_b, double inverse_density_a,
+                            double inverse_density_b) {
+  return (pressure_a + pressure_b) * (inverse_density_a * inverse_density_b);
+}
+
+// Interface coefficient (MR2012, paper eq. 4): eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)|, a
+// constant per pair of phases (zero for like phases).
+inline double interface_coefficient(double epsilon, double rest_density_a, double rest_density_b) {
+  return epsilon * std::abs((rest_density_a - rest_density_b) / (rest_density_a + rest_density_b));
 }
 
 // Interface term (MR2012, paper eq. 4): R_ab = eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)| |pressure
-// term| (zero for like phases, where rest densities are equal).
-inline double interface_term(double epsilon, double rest_density_a, double rest_density_b,
-                             double pressure_term_ab) {
-  return epsilon * std::abs((rest_density_a - rest_density_b) / (rest_density_a + rest_density_b)) *
-         std::abs(pressure_term_ab);
+// term|, given the pair's interface coefficient.
+inline double interface_term(double interface_coefficient_ab, double pressure_term_ab) {
+  return interface_coefficient_ab * std::abs(pressure_term_ab);
 }
 
 // [nu/rho] for like phases (paper eqs. 6-7): nu_bar / rho_bar, nu_bar = alpha h v_sig / 8,
@@ -39,10 +44,10 @@ inline double unlike_phase_viscosity_ratio(double nu_a, double nu_b, double dens
   return 2.0 * nu_a * nu_b / (nu_a * density_a + nu_b * density_b);
 }
 
-// Viscosity (paper eq. 6): Pi_ab = -8 [nu/rho]_ab (v_ab . x_ab) / (r h)
+// Viscosity (paper eq. 6): Pi_ab = -8 [nu/rho]_ab (v_ab . x_ab) / (r h), given 8/h
 inline double viscosity_term(double viscosity_ratio, double v_ab_dot_x_ab, double r,
-                             double smoothing_length) {
-  return -8.0 * viscosity_ratio * v_ab_dot_x_ab / (r * smoothing_length);
+                             double eight_over_smoothing_length) {
+  return -eight_over_smoothing_length * viscosity_ratio * v_ab_dot_x_ab / r;
 }
 
 } // namespace slamsph

@@ -13,9 +13,13 @@ struct WendlandC2 {
   static_assert(Dim == 2 || Dim == 3, "Wendland C2 is defined here for 2D and 3D");
 
   double smoothing_length;
-  double normalisation; // alpha_d / h^Dim
+  double normalisation;            // alpha_d / h^Dim
+  double inverse_smoothing_length; // 1/h, so that q = r/h needs no division in the pair loop
+  double gradient_normalisation;   // -5 alpha_d / h^2 (gradient_factor below)
 
-  explicit WendlandC2(double h) : smoothing_length(h), normalisation(alpha(h)) {}
+  explicit WendlandC2(double h)
+      : smoothing_length(h), normalisation(alpha(h)), inverse_smoothing_length(1.0 / h),
+        gradient_normalisation(-5.0 * alpha(h) / (h * h)) {}
 
   static constexpr double alpha(double h) {
     if constexpr (Dim == 2)
@@ -38,10 +42,10 @@ struct WendlandC2 {
   /// Scalar F(r) with grad_a W_ab = F(r) * x_ab:  F = -5 alpha_d / h^2 (1 - q/2)^3.
   /// (The factor q of dW/dq cancels against 1/r, so F is regular at r = 0.)
   double gradient_factor(double r) const {
-    const double q = r / smoothing_length;
+    const double q = r * inverse_smoothing_length;
     if (q >= 2.0) return 0.0;
     const double s = 1.0 - 0.5 * q;
-    return -5.0 * normalisation / (smoothing_length * smoothing_length) * s * s * s;
+    return gradient_normalisation * s * s * s;
   }
 
   Vec<Dim> gradient(const Vec<Dim>& x_ab, double r) const { return gradient_factor(r) * x_ab; }

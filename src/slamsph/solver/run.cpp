@@ -213,7 +213,8 @@ RunResult run_case(const Case& c, const RunOptions& options) {
        {"ke_water [J/m]", "ke_air [J/m]", "ke_plate [J/m]", "max_air_speed [m/s]",
         "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "water_level [m]",
         "water_level_spread [m]", "tank_force_x [N/m]", "tank_force_y [N/m]",
-        "tank_bottom_force_y [N/m]", "closest_solid [m]"})
+        "tank_bottom_force_y [N/m]", "closest_solid [m]", "pe_fluid [J/m]", "ie_fluid [J/m]",
+        "pe_bodies [J/m]", "boundary_work [J/m]", "energy_balance [J/m]"})
     columns.emplace_back(name);
   for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
     columns.push_back(fmt::format("pt{} [Pa]", p + 1));
@@ -253,6 +254,12 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                            fluid.water_level, fluid.water_level_spread, fluid.tank_force[0],
                            fluid.tank_force[1], fluid.tank_bottom_force[1],
                            std::isfinite(state.closest_solid) ? state.closest_solid : 0.0});
+    // Energy budget (method.md §1.10): what is not accounted for by the fluid-solid work is the
+    // viscous dissipation (and, during settling, the damping), plus time-integration error.
+    const double energy = fluid.kinetic_water + fluid.kinetic_air + fluid.kinetic_bodies +
+                          fluid.potential_fluid + fluid.internal_fluid + fluid.potential_bodies;
+    row.insert(row.end(), {fluid.potential_fluid, fluid.internal_fluid, fluid.potential_bodies,
+                           solver.boundary_work(), energy - solver.boundary_work()});
     for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
       row.push_back(interpolate_pressure(scene, c.smoothing_length(),
                                          {c.point_probe_x[p], c.point_probe_y[p]}));
@@ -290,7 +297,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         c.snapshot_interval > 0 && due(c.snapshot_interval, state.frames_written);
     const bool release_due = !state.release_recorded && solver.time() >= 0.0;
     if (row_due || frame_due || release_due) {
-      const FluidReading fluid = read_fluid(scene, c.dp);
+      const FluidReading fluid = read_fluid(scene, c.dp, {0.0, -c.gravity});
       if (release_due) {
         state.release_recorded = true;
         release_state = {{"time", solver.time()},

@@ -169,9 +169,12 @@ template <int Dim>
 void Solver<Dim>::compute_pressure() {
   auto& f = scene_.fluid;
   const std::size_t n = f.size();
+  inverse_density_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a)
+  for (std::size_t a = 0; a < n; ++a) {
     f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
+    inverse_density_[a] = 1.0 / f.density_mid[a];
+  }
 }
 
 // Step 2: F^{n+1/2} and D^{n+1/2} of every fluid particle, gathered over its neighbours
@@ -185,14 +188,19 @@ void Solver<Dim>::compute_fluid_rates() {
   const double h = settings_.smoothing_length;
   const double support_squared = 4.0 * h * h;
   const double r_min = settings_.boundary.r_min;
-  const double epsilon = settings_.epsilon;
-  std::array<double, phase_count> rest_density{}, sound_speed{}, nu_per_alpha{}, mass{};
+  const double eight_over_h = 8.0 / h;
+  std::array<double, phase_count> sound_speed{}, nu_per_alpha{}, mass{};
+  std::array<std::array<double, phase_count>, phase_count> interface_coefficients{};
   for (int p = 0; p < phase_count; ++p) {
-    rest_density[p] = scene_.phases[p].rest_density;
     sound_speed[p] = scene_.phases[p].sound_speed;
     nu_per_alpha[p] = h * scene_.phases[p].sound_speed / 8.0; // nu_i = alpha_i h c_i / 8
     mass[p] = scene_.phases[p].particle_mass;
+    for (int q = 0; q < phase_count; ++q)
+      interface_coefficients[p][q] = interface_coefficient(
+          settings_.epsilon, scene_.phases[p].rest_density, scene_.phases[q].rest_density);
   }
+  const double* inverse_density = inverse_density_.data();
+  solid_acceleration_.resize(n);
   const auto& kernel = kernel_;
   const auto& boundary = settings_.boundary;
   const Vec<Dim> gravity = settings_.gravity;
@@ -205,6 +213,7 @@ void Solver<Dim>::compute_fluid_rates() {
     const Vec<Dim> x_a = f.position[a];
     const Vec<Dim> v_a = f.velocity_predicted[a];
     const double rho_a = f.density_mid[a];
+    const double inverse_rho_a = inverse_density[a];
     const double p_a = f.pressure[a];
     const int phase_a = static_cast<int>(f.phase[a]);
     const double nu_a = f.alpha[a] * nu_per_alpha[phase_a];
@@ -221,27 +230,29 @@ void Solver<Dim>::compute_fluid_rates() {
         const Vec<Dim> v_ab = v_a - f.velocity_predicted[b];
         const double v_dot_x = dot(v_ab, x_ab);
         const double rho_b = f.density_mid[b];
+        const double inverse_rho_b = inverse_density[b];
         const int phase_b = static_cast<int>(f.phase[b]);
 
-        density_rate += continuity_term(rho_a, mass[phase_b] / rho_b, grad_factor * v_dot_x);
+        density_rate +=
+            continuity_term(rho_a, mass[phase_b] * inverse_rho_b, grad_factor * v_dot_x);
 
-        const double pressure_ab = pressure_term(p_a, f.pressure[b], rho_a, rho_b);
+        const double pressure_ab = pressure_term(p_a, f.pressure[b], inverse_rho_a, inverse_rho_b);
         double bracket = pressure_ab;
         if (phase_a != phase_b)
-          bracket +=
-              interface_term(epsilon, rest_density[phase_a], rest_density[phase_b], pressure_ab);
+          bracket += interface_term(interface_coefficients[phase_a][phase_b], pressure_ab);
         if (!ApproachingOnly || v_dot_x < 0.0) {
           const double nu_b = f.alpha[b] * nu_per_alpha[phase_b];
           const double viscosity_ratio =
               phase_a == phase_b ? like_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b)
                                  : unlike_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b);
-          bracket += viscosity_term(viscosity_ratio, v_dot_x, std::max(r, r_min), h);
+          bracket += viscosity_term(viscosity_ratio, v_dot_x, std::max(r, r_min), eight_over_h);
         }
         // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
         acceleration -= (mass[phase_b] * bracket * grad_factor) * x_ab;
       }
     });
 
+    Vec<Dim> solid_acceleration{};
     solid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
       for (std::uint32_t k = begin; k < end; ++k) {
         const Vec<Dim> x_ak = x_a - s.position[k];
@@ -250,17 +261,18 @@ void Solver<Dim>::compute_fluid_rates() {
         closest_r2 = std::min(closest_r2, r2);
         if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
         const double r = std::sqrt(r2);
-        acceleration +=
+        solid_acceleration +=
             boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
-        acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
+        solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
         const Vec<Dim> v_ak = v_a - s.velocity[k];
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-          acceleration += boundary_viscous_force(boundary, kernel, nu_a, rho_a, s.density[k],
-                                                 s.mass[k], x_ak, v_ak, r);
+          solid_acceleration += boundary_viscous_force(boundary, kernel, nu_a, rho_a, s.density[k],
+                                                       s.mass[k], x_ak, v_ak, r);
       }
     });
 
-    f.acceleration[a] = acceleration + gravity;
+    solid_acceleration_[a] = solid_acceleration;
+    f.acceleration[a] = acceleration + solid_acceleration + gravity;
     f.density_rate[a] = density_rate;
   }
   closest_solid_distance_ = std::sqrt(closest_r2);
@@ -341,6 +353,14 @@ void Solver<Dim>::kick_and_drift(double dt) {
   const double damping =
       midpoint_time < settings_.damping_end_time ? std::exp(-settings_.damping_rate * dt) : 1.0;
   const bool switched = settings_.viscosity_switch;
+  // Work of the fluid-solid forces over the step (energy budget, method.md §1.10): the force
+  // times the step's displacement dt (v^n + v^{n+1})/2, summed in index order (thread-independent).
+  double work = 0.0; // power, times dt below
+  for (std::size_t a = 0; a < n; ++a) {
+    const Vec<Dim> next_velocity = (f.velocity[a] + dt * f.acceleration[a]) * damping;
+    work += scene_.phase_of(f.phase[a]).particle_mass *
+            dot(solid_acceleration_[a], 0.5 * (f.velocity[a] + next_velocity));
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     f.velocity[a] = (f.velocity[a] + dt * f.acceleration[a]) * damping;
@@ -352,11 +372,14 @@ void Solver<Dim>::kick_and_drift(double dt) {
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
     if (!body.held) {
+      const Vec<Dim> start_velocity = body.velocity;
       body.velocity += dt * body.acceleration;
       body.position += half * body.velocity;
+      work += dot(body.fluid_force, 0.5 * (start_velocity + body.velocity));
     }
     place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
   }
+  boundary_work_ += dt * work;
 }
 
 // Viscosity switch (Morris & Monaghan 1997): d alpha/dt = -(alpha - alpha_min)/tau + S,

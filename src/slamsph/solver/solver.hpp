@@ -49,6 +49,7 @@ struct SolverClock {
   std::uint64_t step_count = 0;
   double last_time_step = 0.0;
   double initial_time_step = 0.0;
+  double boundary_work = 0.0; // work of the fluid-solid pair forces since the start [J/m]
 };
 
 template <int Dim>
@@ -70,13 +71,19 @@ public:
   const WendlandC2<Dim>& kernel() const { return kernel_; }
   /// Smallest fluid-solid particle distance of the last force pass (infinity if none in range).
   double closest_solid_distance() const { return closest_solid_distance_; }
-  SolverClock clock() const { return {time_, step_count_, last_time_step_, initial_time_step_}; }
+  /// Work done on the fluid and the bodies by the fluid-solid pair forces (boundary force, hard
+  /// core, boundary viscosity) since the start: sum over steps of m_a f_a . dx_a + F_body . dX.
+  double boundary_work() const { return boundary_work_; }
+  SolverClock clock() const {
+    return {time_, step_count_, last_time_step_, initial_time_step_, boundary_work_};
+  }
   /// Restores a checkpointed state: the particles and bodies (assigned to scene()) and the clock.
   void restore_clock(const SolverClock& clock) {
     time_ = clock.time;
     step_count_ = clock.step_count;
     last_time_step_ = clock.last_time_step;
     initial_time_step_ = clock.initial_time_step;
+    boundary_work_ = clock.boundary_work;
   }
   /// Recomputes pressure, rates and reactions at the current state without advancing (tests).
   void evaluate_rates();
@@ -104,6 +111,9 @@ private:
   std::vector<std::uint32_t> order_;
   std::vector<Vec<Dim>> vec_scratch_;
   std::vector<double> scalar_scratch_;
+  std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle, set with the pressure
+  std::vector<Vec<Dim>> solid_acceleration_; // part of F^{n+1/2} from solid particles, per fluid
+  double boundary_work_ = 0.0;
   double max_sound_speed_ = 0.0;
   double time_ = 0.0;
   double last_time_step_ = 0.0;
