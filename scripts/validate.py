@@ -312,6 +312,84 @@ class DamBreak(Case):
         return metrics, fig
 
 
+class DamBreakAir(Case):
+    name = "dam_break_air"
+    title = "Two-phase dam break (Colagrossi & Landrini geometry)"
+    reference = ("Colagrossi & Landrini (2003) geometry (method.md §3 case 4): a 1.2 m × 0.6 m water "
+                 "column in a closed 3.22 m × 1.8 m tank, the rest air. Until the front reaches the "
+                 "right wall (Z = 3.22/1.2 = 2.68, T = t√(2g/a) ≈ 2.3, a = 1.2 m) it must match the "
+                 "same run without air (air drag on the front is negligible at a density ratio of "
+                 "775): the front's travel within 5 % of the water-only run for T ≤ 2.2, and within "
+                 "10 % of Martin & Moyce (1952). No interpenetration: zero single air particles "
+                 "inside the water and zero single water particles inside the air "
+                 "(`air_in_water`, `water_in_air`: no particle of their own phase within 2 dp) over "
+                 "the whole run. The energy budget (docs/method.md §1.13) is plotted; the trapped "
+                 "cavity is not measured automatically.")
+    known_quick_failures = ("front with air / front without air", "front with air vs Martin",
+                            "air particles inside the water")
+    known = ("At dp = 0.03 (h = 4.5 cm) the air's artificial viscosity ν_A = α h c_A / 8 ≈ 1.4 m²/s "
+             "drags the front (issue: air phase), and the water's own viscosity slows both runs "
+             "against Martin & Moyce. From T ≈ 2.6 the front's tip, still short of the right wall, "
+             "rolls over single air particles at the floor.")
+
+    def dp(self, quick):
+        return 0.03 if quick else 0.015
+
+    def runs(self, quick):
+        sets = [f"resolution.dp={self.dp(quick)}", "output.snapshot_interval=0.1"]
+        if quick:
+            sets.append("time.end=0.7")
+        return {"air": ("cases/validation/dam_break_air.toml", sets),
+                "water": ("cases/validation/dam_break_air.toml", sets + ["air.enabled=false"])}
+
+    def evaluate(self, results, quick, plot_path):
+        (air, air_summary), (water, _) = results["air"], results["water"]
+        a, x_gate = 1.2, air["water_front"][0]
+        scale = math.sqrt(2 * G / a)
+        T_air = [t * scale for t in air["t"]]
+        T_water = [t * scale for t in water["t"]]
+        Z_air = [1.0 + (x - x_gate) / a for x in air["water_front"]]
+        Z_water = [1.0 + (x - water["water_front"][0]) / a for x in water["water_front"]]
+        ratios = [(z - 1) / (interpolate(T_water, Z_water, T) - 1)
+                  for T, z in zip(T_air, Z_air) if 0.5 <= T <= 2.2]
+        worst_ratio = max(ratios, key=lambda r: abs(r - 1))
+        mm = [(tm, zm) for tm, zm in MM_FRONT if zm <= 2.6]
+        e_mm = max(abs(interpolate(T_air, Z_air, tm) / zm - 1) for tm, zm in mm)
+        air_in_water = max(air["air_in_water"])
+        water_in_air = max(air["water_in_air"])
+        metrics = [
+            Metric("front with air / front without air (travel), 0.5 ≤ T ≤ 2.2, worst",
+                   worst_ratio, "within 5 % of 1", abs(worst_ratio - 1) <= 0.05),
+            Metric("front with air vs Martin & Moyce: max |Z/Z_MM − 1| to the wall", e_mm, "≤ 10 %",
+                   e_mm <= 0.10),
+            Metric("air particles inside the water (max over the run)", air_in_water, "0",
+                   air_in_water == 0),
+            Metric("water particles inside the air (max over the run)", water_in_air, "0",
+                   water_in_air == 0),
+            Metric("penetrations", air_summary["max_penetrations"], "0",
+                   air_summary["max_penetrations"] == 0)]
+        fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(13, 3.6))
+        a1.plot(T_air, Z_air, lw=1, label="slamsph, air")
+        a1.plot(T_water, Z_water, lw=1, ls="--", label="slamsph, no air")
+        a1.plot(*zip(*MM_FRONT), "ks", ms=4, label="Martin & Moyce")
+        a1.axhline(3.22 / a, color="k", lw=0.6, ls=":", label="right wall")
+        a1.set_xlabel("T = t √(2g/a)"), a1.set_ylabel("Z = front / a"), a1.set_xlim(0, 3.5)
+        a1.legend(fontsize=7)
+        a2.plot(T_air, air["air_in_water"], lw=1, label="air in water")
+        a2.plot(T_air, air["water_in_air"], lw=1, label="water in air")
+        a2.set_xlabel("T"), a2.set_ylabel("single particles"), a2.legend(fontsize=7)
+        e0 = air["energy_balance"][0]
+        kinetic = [w + x for w, x in zip(air["ke_water"], air["ke_air"])]
+        a3.plot(T_air, kinetic, lw=1, label="kinetic")
+        a3.plot(T_air, [p - air["pe_fluid"][0] for p in air["pe_fluid"]], lw=1, label="potential − E_p(0)")
+        a3.plot(T_air, air["ie_fluid"], lw=1, label="internal")
+        a3.plot(T_air, air["boundary_work"], lw=1, label="wall work W_fs")
+        a3.plot(T_air, [e - e0 for e in air["energy_balance"]], "k", lw=1.2,
+                label="E − W_fs − E(0) (dissipated)")
+        a3.set_xlabel("T"), a3.set_ylabel("energy [J/m]"), a3.legend(fontsize=7)
+        return metrics, fig
+
+
 class PlateNoAir(Case):
     name = "plate_no_air"
     title = "Flat plate impact without air: acoustic bound"
@@ -347,7 +425,8 @@ class PlateNoAir(Case):
         return metrics, fig
 
 
-CASES = [Hydrostatic(), HydrostaticAir(), AirDrop(), SqueezeFloor(), DamBreak(), PlateNoAir()]
+CASES = [Hydrostatic(), HydrostaticAir(), AirDrop(), SqueezeFloor(), DamBreak(), DamBreakAir(),
+         PlateNoAir()]
 
 
 # ---------------------------------------------------------------- driver

@@ -10,6 +10,7 @@ add_executable(slamsph_unit_tests
   unit/bodies_test.cpp
   unit/viscosity_switch_test.cpp
   unit/diagnosis_test.cpp
+  unit/observers_test.cpp
   unit/render_test.cpp
 )
 target_link_libraries(slamsph_unit_tests PRIVATE slamsph_core GTest::gtest_main)

@@ -129,42 +129,81 @@ FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity) {
   return r;
 }
 
+namespace {
+
+// Fluid particles binned in square cells of a given edge, for searches within that distance.
+class ParticleBins {
+public:
+  explicit ParticleBins(double edge) : edge_(edge) {}
+  void add(const std::vector<Vec2>& positions, std::size_t a) {
+    cells_[cell_of(positions[a])].push_back(a);
+  }
+  // visit(b) for every binned particle b with |x_b - x| <= radius (radius <= edge)
+  template <class Visit>
+  void for_each_within(const std::vector<Vec2>& positions, const Vec2& x, double radius,
+                       Visit&& visit) const {
+    const auto [cx, cy] = cell_of(x);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find({cx + dx, cy + dy});
+        if (it == cells_.end()) continue;
+        for (std::size_t b : it->second)
+          if (norm(positions[b] - x) <= radius) visit(b);
+      }
+  }
+
+private:
+  std::pair<long, long> cell_of(const Vec2& x) const {
+    return {static_cast<long>(std::floor(x[0] / edge_)),
+            static_cast<long>(std::floor(x[1] / edge_))};
+  }
+  double edge_;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> cells_;
+};
+
+} // namespace
+
 WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_band) {
-  // Bin water particles in square cells of edge bulk_distance; a particle belongs to the bulk if
-  // another water particle lies within bulk_distance (searched in the 3x3 neighbouring cells).
+  // A particle belongs to the bulk if another water particle lies within bulk_distance.
   const auto& f = scene.fluid;
-  std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
-  auto cell_of = [&](const Vec2& x) {
-    return std::make_pair(static_cast<long>(std::floor(x[0] / bulk_distance)),
-                          static_cast<long>(std::floor(x[1] / bulk_distance)));
-  };
+  ParticleBins water_bins(bulk_distance);
   double wall_x = std::numeric_limits<double>::infinity(); // the leftmost water particle
   for (std::size_t a = 0; a < f.size(); ++a)
     if (f.phase[a] == Phase::water) {
-      cells[cell_of(f.position[a])].push_back(a);
+      water_bins.add(f.position, a);
       wall_x = std::min(wall_x, f.position[a][0]);
     }
   WaterFront front{-1e300, 0.0};
-  for (const auto& [cell, members] : cells)
-    for (std::size_t a : members) {
-      bool in_bulk = false;
-      for (long dx = -1; dx <= 1 && !in_bulk; ++dx)
-        for (long dy = -1; dy <= 1 && !in_bulk; ++dy) {
-          auto it = cells.find({cell.first + dx, cell.second + dy});
-          if (it == cells.end()) continue;
-          for (std::size_t b : it->second)
-            if (b != a && norm(f.position[a] - f.position[b]) <= bulk_distance) {
-              in_bulk = true;
-              break;
-            }
-        }
-      if (!in_bulk) continue;
-      const Vec2& x = f.position[a];
-      front.front_x = std::max(front.front_x, x[0]);
-      if (std::abs(x[0] - wall_x) <= wall_band)
-        front.column_height = std::max(front.column_height, x[1]);
-    }
+  for (std::size_t a = 0; a < f.size(); ++a) {
+    if (f.phase[a] != Phase::water) continue;
+    bool in_bulk = false;
+    water_bins.for_each_within(f.position, f.position[a], bulk_distance,
+                               [&](std::size_t b) { in_bulk = in_bulk || b != a; });
+    if (!in_bulk) continue;
+    const Vec2& x = f.position[a];
+    front.front_x = std::max(front.front_x, x[0]);
+    if (std::abs(x[0] - wall_x) <= wall_band)
+      front.column_height = std::max(front.column_height, x[1]);
+  }
   return front;
+}
+
+PhaseMixing read_phase_mixing(const Scene<2>& scene, double radius) {
+  const auto& f = scene.fluid;
+  ParticleBins bins(radius);
+  for (std::size_t a = 0; a < f.size(); ++a)
+    bins.add(f.position, a);
+  PhaseMixing mixing;
+  for (std::size_t a = 0; a < f.size(); ++a) {
+    std::size_t same = 0, other = 0;
+    bins.for_each_within(f.position, f.position[a], radius, [&](std::size_t b) {
+      if (b == a) return;
+      (f.phase[b] == f.phase[a] ? same : other) += 1;
+    });
+    if (same > 0 || other < 3) continue;
+    (f.phase[a] == Phase::air ? mixing.air_in_water : mixing.water_in_air) += 1;
+  }
+  return mixing;
 }
 
 double interpolate_pressure(const Scene<2>& scene, double smoothing_length, const Vec2& point) {

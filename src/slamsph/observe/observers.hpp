@@ -72,6 +72,15 @@ struct WaterFront {
 };
 WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_band);
 
+/// Interpenetration of the phases (two-phase dam break, method.md §3 case 4): the fluid particles
+/// with no particle of their own phase within `radius` and at least 3 of the other, i.e. single
+/// air particles inside the water and single water particles inside the air.
+struct PhaseMixing {
+  std::size_t air_in_water = 0;
+  std::size_t water_in_air = 0;
+};
+PhaseMixing read_phase_mixing(const Scene<2>& scene, double radius);
+
 /// Peak and event tracking over the run, fed once per step after release.
 class EventTracker {
 public:

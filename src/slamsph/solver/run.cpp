@@ -210,11 +210,13 @@ RunResult run_case(const Case& c, const RunOptions& options) {
       columns.push_back(fmt::format("p{}_bottom [Pa]", p + 1));
   }
   for (const char* name :
-       {"ke_water [J/m]", "ke_air [J/m]", "ke_plate [J/m]", "max_air_speed [m/s]",
-        "max_water_speed [m/s]", "mean_air_pressure [Pa]", "penetrations [-]", "water_level [m]",
-        "water_level_spread [m]", "tank_force_x [N/m]", "tank_force_y [N/m]",
-        "tank_bottom_force_y [N/m]", "closest_solid [m]", "pe_fluid [J/m]", "ie_fluid [J/m]",
-        "pe_bodies [J/m]", "boundary_work [J/m]", "energy_balance [J/m]"})
+       {"ke_water [J/m]",      "ke_air [J/m]",          "ke_plate [J/m]",
+        "max_air_speed [m/s]", "max_water_speed [m/s]", "mean_air_pressure [Pa]",
+        "penetrations [-]",    "water_level [m]",       "water_level_spread [m]",
+        "tank_force_x [N/m]",  "tank_force_y [N/m]",    "tank_bottom_force_y [N/m]",
+        "closest_solid [m]",   "pe_fluid [J/m]",        "ie_fluid [J/m]",
+        "pe_bodies [J/m]",     "boundary_work [J/m]",   "energy_balance [J/m]",
+        "air_in_water [-]",    "water_in_air [-]"})
     columns.emplace_back(name);
   for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
     columns.push_back(fmt::format("pt{} [Pa]", p + 1));
@@ -260,6 +262,9 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                           fluid.potential_fluid + fluid.internal_fluid + fluid.potential_bodies;
     row.insert(row.end(), {fluid.potential_fluid, fluid.internal_fluid, fluid.potential_bodies,
                            solver.boundary_work(), energy - solver.boundary_work()});
+    const PhaseMixing mixing = c.air_enabled ? read_phase_mixing(scene, 2.0 * c.dp) : PhaseMixing{};
+    row.insert(row.end(), {static_cast<double>(mixing.air_in_water),
+                           static_cast<double>(mixing.water_in_air)});
     for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
       row.push_back(interpolate_pressure(scene, c.smoothing_length(),
                                          {c.point_probe_x[p], c.point_probe_y[p]}));
