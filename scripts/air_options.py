@@ -3,8 +3,11 @@
 air and the P45 impact for each option set and writes a table of option set x check.
 
   /usr/bin/python3 scripts/air_options.py [--dp 0.01] [--threads 1] [--out build/air-options]
+                                          [--reuse] [--table docs/validation/air_options.md]
 
-Writes OUT/table.md (markdown) and prints it. Reads only slamsph's outputs; the checks are those of
+Writes OUT/table.md (markdown) and prints it; --reuse reads the runs already finished in OUT (so a
+new option set runs only its own cases), --table also writes the table where validate.py puts it
+on the validation page. Reads only slamsph's outputs; the checks are those of
 scripts/validate.py (drag below 1 % of the weight; air gauge pressure within 50 Pa and spurious
 speeds below 0.024 m/s after settling) plus the P45 figures (touch-down speed, peak acceleration,
 peak centre pressure, max air speed, penetrations).
@@ -26,23 +29,31 @@ OPTION_SETS = {
     "air alpha 0.1": ["physics.air_alpha=0.1"],
     "air alpha 0.05": ["physics.air_alpha=0.05"],
     "Morris-Monaghan switch (alpha_min 0.05, decay 0.2)": ["physics.viscosity_switch=morris_monaghan"],
+    "air slips along solids (no air wall viscosity)": ["physics.air_wall_viscosity=false"],
 
 }
 
 
-def run(case, sets, out, threads):
-    cmd = [str(SLAMSPH), "run", str(ROOT / case), "--out", str(out), "--force", "--quiet",
-           "--threads", str(threads)]
-    for s in sets:
-        cmd += ["--set", s]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    summary = json.loads((out / "summary.json").read_text()) if (out / "summary.json").exists() else {}
+def run(case, sets, out, threads, reuse):
+    """Runs one case (or, with reuse, reads a finished run already in `out`); the exit status,
+    summary, time series and, for a failed run, the reason the run stopped."""
+    summary_path = out / "summary.json"
+    finished = summary_path.exists() and json.loads(summary_path.read_text()).get("status") in (
+        "completed", "failed")
+    if not (reuse and finished):
+        cmd = [str(SLAMSPH), "run", str(ROOT / case), "--out", str(out), "--force", "--quiet",
+               "--threads", str(threads)]
+        for s in sets:
+            cmd += ["--set", s]
+        subprocess.run(cmd, capture_output=True, text=True)
+    summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+    rc = 0 if summary.get("status") == "completed" else 3
     with open(out / "timeseries.csv", newline="") as f:
         reader = csv.reader(f)
         header = [h.split(" ")[0] for h in next(reader)]
         rows = [r for r in reader if len(r) == len(header)]
     data = {name: [float(r[i]) for r in rows] for i, name in enumerate(header)}
-    return proc.returncode, summary, data, proc.stderr.strip().splitlines()[-1:] or [""]
+    return rc, summary, data, [summary.get("failure", "no summary")]
 
 
 def main():
@@ -50,6 +61,9 @@ def main():
     parser.add_argument("--dp", type=float, default=0.01)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--out", default=str(ROOT / "build" / "air-options"))
+    parser.add_argument("--reuse", action="store_true",
+                        help="read finished runs already in OUT instead of running them again")
+    parser.add_argument("--table", default="", help="also write the table to this file")
     args = parser.parse_args()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -62,14 +76,14 @@ def main():
     for label, sets in OPTION_SETS.items():
         tag = label.split(" (")[0].replace(" ", "_").replace("/", "")
         cells = [label]
-        rc, s, d, err = run("cases/validation/air_drop.toml", dp + sets, out / f"{tag}_air_drop", args.threads)
+        rc, s, d, err = run("cases/validation/air_drop.toml", dp + sets, out / f"{tag}_air_drop", args.threads, args.reuse)
         if rc == 0:
             window = [i for i, t in enumerate(d["t"]) if t >= 0.1 and d["plate_gap"][i] >= 0.9]
             drag = sum(d["plate_specific_force"][i] for i in window) / len(window) / G
             cells.append(f"{100 * drag:.2f} %")
         else:
-            cells.append(f"failed: {err[0][:60]}")
-        rc, s, d, err = run("cases/validation/hydrostatic_air.toml", dp + sets, out / f"{tag}_still", args.threads)
+            cells.append(f"failed: {err[0][:90]}")
+        rc, s, d, err = run("cases/validation/hydrostatic_air.toml", dp + sets, out / f"{tag}_still", args.threads, args.reuse)
         if rc == 0:
             after = [i for i, t in enumerate(d["t"]) if t >= 0.0]
             worst = max((d["mean_air_pressure"][i] for i in after), key=abs)
@@ -77,20 +91,22 @@ def main():
             cells.append(f"{max(d['max_water_speed'][i] for i in after):.3f} / "
                          f"{max(d['max_air_speed'][i] for i in after):.3f} m/s")
         else:
-            cells += [f"failed: {err[0][:60]}", ""]
+            cells += [f"failed: {err[0][:90]}", ""]
         rc, s, d, err = run("cases/plate_drop.toml", dp + sets + ["output.snapshot_interval=0.05"],
-                            out / f"{tag}_p45", args.threads)
+                            out / f"{tag}_p45", args.threads, args.reuse)
         if rc == 0:
             cells += [f"{s['touchdown']['speed']:.3f} m/s",
                       f"{s['peak_acceleration']['value'] / G:.2f} g",
                       f"{s['probes'][0]['peak']['value'] / 1e3:.2f} kPa",
                       f"{s['max_air_speed']['value']:.1f} m/s", f"{s['max_penetrations']}"]
         else:
-            cells += [f"failed: {err[0][:60]}", "", "", "", ""]
+            cells += [f"failed: {err[0][:90]}", "", "", "", ""]
         lines.append("| " + " | ".join(cells) + " |")
         (out / "table.md").write_text("\n".join(lines) + "\n")
         print(lines[-1], flush=True)
     print("\n".join(lines))
+    if args.table:
+        pathlib.Path(args.table).write_text("\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

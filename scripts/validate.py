@@ -425,8 +425,72 @@ class PlateNoAir(Case):
         return metrics, fig
 
 
+class Convergence(Case):
+    name = "convergence"
+    title = "Convergence of the hydrostatic and dam-break errors"
+    reference = ("The errors of the hydrostatic tank (worst |P/exact − 1| at y = 0.1–0.5 m, the last "
+                 "0.25 s averaged) and of the water-only dam break (worst |Z/Z_MM − 1| for T ≤ 3, "
+                 "Martin & Moyce 1952) at three resolutions, each halving dp (issue: validation, "
+                 "case 6). Observed order p = log2(e(2dp)/e(dp)). Pass: each error falls as dp "
+                 "halves (p > 0).")
+    known_quick_failures = ()
+    known = ""
+
+    def resolutions(self, quick):
+        return {"hydrostatic": (0.04, 0.02, 0.01) if quick else (0.02, 0.01, 0.005),
+                "dam_break": (0.025, 0.0125, 0.00625) if quick else (0.02, 0.01, 0.005)}
+
+    def runs(self, quick):
+        runs = {}
+        for dp in self.resolutions(quick)["hydrostatic"]:
+            runs[f"hydrostatic_{dp}"] = ("cases/validation/hydrostatic.toml", [f"resolution.dp={dp}"])
+        for dp in self.resolutions(quick)["dam_break"]:
+            runs[f"dam_break_{dp}"] = ("cases/dam_break.toml", [
+                f"resolution.dp={dp}", "output.water_front=true", "output.interval=0.002",
+                "time.end=0.36", "output.snapshot_interval=0"])
+        return runs
+
+    def evaluate(self, results, quick, plot_path):
+        errors = {"hydrostatic": [], "dam_break": []}
+        for dp in self.resolutions(quick)["hydrostatic"]:
+            data, _ = results[f"hydrostatic_{dp}"]
+            last = [i for i, ti in enumerate(data["t"]) if ti >= data["t"][-1] - 0.25]
+            level0 = round(0.6 / dp) * dp
+            worst = 0.0
+            for k, y in enumerate([0.1, 0.2, 0.3, 0.4, 0.5]):
+                p = sum(data[f"pt{k + 1}"][i] for i in last) / len(last)
+                worst = max(worst, abs(p / (RHO_W * G * (level0 - y)) - 1))
+            errors["hydrostatic"].append((dp, worst))
+        a = 0.25
+        for dp in self.resolutions(quick)["dam_break"]:
+            data, _ = results[f"dam_break_{dp}"]
+            T = [ti * math.sqrt(2 * G / a) for ti in data["t"]]
+            Z = [1.0 + (x - data["water_front"][0]) / a for x in data["water_front"]]
+            errors["dam_break"].append(
+                (dp, max(abs(interpolate(T, Z, tm) / zm - 1) for tm, zm in MM_FRONT if tm <= 3)))
+        metrics = []
+        for case, label in (("hydrostatic", "hydrostatic pressure"), ("dam_break", "dam-break front")):
+            e = errors[case]
+            metrics.append(Metric(f"{label} error at dp = " + ", ".join(f"{dp:g}" for dp, _ in e)
+                                  + " (reported)", e[-1][1],
+                                  "errors: " + " / ".join(f"{err:.3g}" for _, err in e), None))
+            for (dp_coarse, e_coarse), (dp_fine, e_fine) in zip(e, e[1:]):
+                order = math.log2(e_coarse / e_fine) if e_fine > 0 and e_coarse > 0 else float("nan")
+                metrics.append(Metric(f"{label}: observed order, dp {dp_coarse:g} → {dp_fine:g}",
+                                      order, "> 0", order > 0))
+        fig, ax = plt.subplots(figsize=(5.5, 3.6))
+        for case, label in (("hydrostatic", "hydrostatic |P/exact − 1|"),
+                            ("dam_break", "dam-break |Z/Z_MM − 1|")):
+            ax.loglog(*zip(*errors[case]), "o-", label=label)
+        dps = [dp for dp, _ in errors["dam_break"]]
+        ax.loglog(dps, [errors["dam_break"][0][1] * (dp / dps[0]) for dp in dps], "k:", lw=0.8,
+                  label="first order")
+        ax.set_xlabel("dp [m]"), ax.set_ylabel("error"), ax.legend(fontsize=7)
+        return metrics, fig
+
+
 CASES = [Hydrostatic(), HydrostaticAir(), AirDrop(), SqueezeFloor(), DamBreak(), DamBreakAir(),
-         PlateNoAir()]
+         PlateNoAir(), Convergence()]
 
 
 # ---------------------------------------------------------------- driver
@@ -436,7 +500,11 @@ def run_one(case_file, sets, out):
         cmd += ["--set", s]
     start = time.time()
     proc = subprocess.run(cmd, capture_output=True, text=True)
-    return proc.returncode, proc.stderr[-2000:], time.time() - start
+    outcome = (proc.returncode, proc.stderr[-2000:], time.time() - start)
+    # kept with the run, so that --no-run can rebuild the page with the same facts
+    (out / "outcome.json").write_text(json.dumps(
+        {"exit": outcome[0], "stderr_tail": outcome[1], "wall_seconds": outcome[2]}))
+    return outcome
 
 
 def main():
@@ -461,6 +529,10 @@ def main():
     outcomes = {}
     if args.no_run:
         for case, label, cf, s, out in jobs:
+            if (out / "outcome.json").exists():
+                o = json.loads((out / "outcome.json").read_text())
+                outcomes[(case.name, label)] = (o["exit"], o["stderr_tail"], o["wall_seconds"], out, cf, s)
+                continue
             ok = (out / "summary.json").exists() and json.loads((out / "summary.json").read_text())["status"] == "completed"
             outcomes[(case.name, label)] = (0 if ok else 3, "", 0.0, out, cf, s)
         jobs = []
@@ -490,10 +562,12 @@ def main():
         else:
             results = {label: read_run(o[3]) for label, o in runs.items()}
             metrics, fig = case.evaluate(results, quick, plots)
-        passed = all(m.passed for m in metrics)
+        passed = all(m.passed is not False for m in metrics)  # None: a reported figure
         status = "PASS" if passed else "FAIL"
         if quick:
             for m in metrics:
+                if m.passed is None:
+                    continue
                 documented_failure = any(m.name.startswith(k) for k in case.known_quick_failures)
                 if m.passed == documented_failure:
                     unexpected.append(f"{case.name}: '{m.name}' {'passes' if m.passed else 'fails'}"
@@ -512,7 +586,8 @@ def main():
         lines += ["", "| metric | value | tolerance | |", "| --- | --- | --- | --- |"]
         for m in metrics:
             value = f"{m.value:.4g}" + (f" {m.unit}" if m.unit else "")
-            lines.append(f"| {m.name} | {value} | {m.limit_text} | {'PASS' if m.passed else 'FAIL'} |")
+            verdict = "—" if m.passed is None else ("PASS" if m.passed else "FAIL")
+            lines.append(f"| {m.name} | {value} | {m.limit_text} | {verdict} |")
         lines.append("")
         if fig is not None:
             for ax in fig.axes:
@@ -524,6 +599,12 @@ def main():
             plt.close(fig)
             rel = png.relative_to(ROOT / "docs") if not quick else png.name
             lines += [f"![{case.name}]({rel})", ""]
+    options = ROOT / "docs" / "validation" / "air_options.md"
+    if not quick and not only and options.exists():
+        lines += ["## Air-phase options (option set × check)", "",
+                  "Generated by `scripts/air_options.py` (its command is in the first line); the "
+                  "checks are the air drop's drag, the still water with air and the P45 impact "
+                  "(docs/method.md §2 C15, C18).", "", options.read_text().strip(), ""]
     table = ["| case | result |", "| --- | --- |"] + [f"| {c.title} | {s} |" for c, s in summary_rows]
     lines[3:3] = table + [""]
     report = base / "report.md" if quick else ROOT / "docs" / "validation.md"

@@ -74,9 +74,12 @@ TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
 
 INSTANTIATE_TEST_SUITE_P(ViscosityModes, FreePatch, ::testing::Values(false, true));
 
-TEST(FluidSolid, PairForcesAreEqualAndOpposite) {
+class FluidSolid : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   // Water, air, tank and plate close together, random velocities: the fluid's total momentum rate
-  // from solids equals minus the sum of the reactions on the solid particles.
+  // from solids equals minus the sum of the reactions on the solid particles, with and without
+  // the boundary viscosity on air (physics.air_wall_viscosity, docs/method.md C18).
   const Case c = test::make_case(R"(
 [tank]
 width = 0.4
@@ -99,6 +102,7 @@ water_sound_speed = 14.0
   scene.bodies[0].velocity = {0.0, -1.0};
   SolverSettings<2> settings = solver_settings(c);
   settings.start_time = 0.0; // released: the plate moves
+  settings.air_wall_viscosity = GetParam();
   Solver<2> solver(std::move(scene), settings);
   solver.evaluate_rates();
   const auto& s = solver.scene();
@@ -113,4 +117,51 @@ water_sound_speed = 14.0
     reaction += s.solids.force[k];
   EXPECT_GT(scale, 1.0);
   EXPECT_LT(norm(fluid_rate + reaction), 1e-10 * scale);
+}
+
+INSTANTIATE_TEST_SUITE_P(AirWallViscosity, FluidSolid, ::testing::Values(true, false));
+
+TEST(FluidSolid, AirSlipRemovesOnlyTheAirsBoundaryViscosity) {
+  // physics.air_wall_viscosity = false: air particles next to a moving plate lose the boundary
+  // viscosity (their acceleration changes), water particles keep theirs (unchanged to the bit).
+  const Case c = test::make_case(R"(
+[tank]
+width = 0.4
+lid_height = 0.1
+[water]
+depth = 0.1
+[plate]
+width = 0.2
+mass = 27.7
+drop_height = 0.005
+[physics]
+water_sound_speed = 14.0
+)",
+                                 {"resolution.dp=0.01"});
+  std::vector<std::vector<Vec2>> accelerations;
+  std::vector<Phase> phases;
+  for (const bool wall_viscosity : {true, false}) {
+    Scene<2> scene = build_scene(c);
+    scene.bodies[0].velocity = {0.3, -1.0};
+    SolverSettings<2> settings = solver_settings(c);
+    settings.start_time = 0.0;
+    settings.air_wall_viscosity = wall_viscosity;
+    Solver<2> solver(std::move(scene), settings);
+    solver.evaluate_rates();
+    std::vector<Vec2> by_id(solver.scene().fluid.size());
+    phases.assign(by_id.size(), Phase::water);
+    for (std::size_t a = 0; a < by_id.size(); ++a) {
+      by_id[solver.scene().fluid.id[a]] = solver.scene().fluid.acceleration[a];
+      phases[solver.scene().fluid.id[a]] = solver.scene().fluid.phase[a];
+    }
+    accelerations.push_back(by_id);
+  }
+  std::size_t air_changed = 0;
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    if (phases[i] == Phase::water)
+      EXPECT_EQ(norm(accelerations[0][i] - accelerations[1][i]), 0.0) << "water particle " << i;
+    else if (norm(accelerations[0][i] - accelerations[1][i]) > 0.0)
+      ++air_changed;
+  }
+  EXPECT_GT(air_changed, 10u);
 }

@@ -110,6 +110,11 @@ const std::vector<KeySpec>& schema_table() {
        "all: viscosity on every pair; approaching: only where v_ab . x_ab < 0 (method.md A5).",
        nullptr,
        {"all", "approaching"}},
+      {"physics.air_wall_viscosity", &Case::air_wall_viscosity, "-",
+       "Boundary viscosity (method.md §1.7) on air particles; false: air slips freely along "
+       "solids (the boundary force still holds it off), water keeps its boundary viscosity "
+       "(docs/method.md C18).",
+       nullptr},
       {"physics.boundary_coefficient", &Case::boundary_coefficient, "-",
        "Boundary-force strength: B_ak = coefficient c_a^2 / (m_a + m_k) (paper eq. 9).", nullptr},
       {"physics.r_min_over_h", &Case::r_min_over_h, "-",

@@ -13,6 +13,7 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.alpha = c.alpha;
   s.epsilon = c.epsilon;
   s.viscosity_approaching_only = c.viscosity == "approaching";
+  s.air_wall_viscosity = c.air_wall_viscosity;
   s.boundary = {c.boundary_coefficient, c.smoothing_length(), c.r_min_over_h * c.smoothing_length(),
                 c.wall_core_radius * c.boundary_spacing(), c.wall_core_coefficient};
   s.gravity = {0.0, -c.gravity};
@@ -189,11 +190,12 @@ void Solver<Dim>::compute_fluid_rates() {
   const double support_squared = 4.0 * h * h;
   const double r_min = settings_.boundary.r_min;
   const double eight_over_h = 8.0 / h;
-  std::array<double, phase_count> sound_speed{}, nu_per_alpha{}, mass{};
+  std::array<double, phase_count> sound_speed{}, nu_per_alpha{}, wall_nu_per_alpha{}, mass{};
   std::array<std::array<double, phase_count>, phase_count> interface_coefficients{};
   for (int p = 0; p < phase_count; ++p) {
     sound_speed[p] = scene_.phases[p].sound_speed;
     nu_per_alpha[p] = h * scene_.phases[p].sound_speed / 8.0; // nu_i = alpha_i h c_i / 8
+    wall_nu_per_alpha[p] = wall_viscosity_factor(p) * nu_per_alpha[p];
     mass[p] = scene_.phases[p].particle_mass;
     for (int q = 0; q < phase_count; ++q)
       interface_coefficients[p][q] = interface_coefficient(
@@ -217,6 +219,7 @@ void Solver<Dim>::compute_fluid_rates() {
     const double p_a = f.pressure[a];
     const int phase_a = static_cast<int>(f.phase[a]);
     const double nu_a = f.alpha[a] * nu_per_alpha[phase_a];
+    const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
     Vec<Dim> acceleration{};
     double density_rate = 0.0;
 
@@ -266,8 +269,8 @@ void Solver<Dim>::compute_fluid_rates() {
         solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
         const Vec<Dim> v_ak = v_a - s.velocity[k];
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-          solid_acceleration += boundary_viscous_force(boundary, kernel, nu_a, rho_a, s.density[k],
-                                                       s.mass[k], x_ak, v_ak, r);
+          solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
+                                                       s.density[k], s.mass[k], x_ak, v_ak, r);
       }
     });
 
@@ -293,10 +296,11 @@ void Solver<Dim>::compute_solid_reactions() {
   const std::size_t n = s.size();
   const double h = settings_.smoothing_length;
   const double support_squared = 4.0 * h * h;
-  std::array<double, phase_count> sound_speed{}, nu_per_alpha{}, mass{};
+  std::array<double, phase_count> sound_speed{}, wall_nu_per_alpha{}, mass{};
   for (int p = 0; p < phase_count; ++p) {
     sound_speed[p] = scene_.phases[p].sound_speed;
-    nu_per_alpha[p] = h * scene_.phases[p].sound_speed / 8.0; // nu_i = alpha_i h c_i / 8
+    // nu_i = alpha_i h c_i / 8, as on the fluid side
+    wall_nu_per_alpha[p] = wall_viscosity_factor(p) * h * scene_.phases[p].sound_speed / 8.0;
     mass[p] = scene_.phases[p].particle_mass;
   }
   const auto& kernel = kernel_;
@@ -320,7 +324,7 @@ void Solver<Dim>::compute_solid_reactions() {
         const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
           acceleration_a +=
-              boundary_viscous_force(boundary, kernel, f.alpha[a] * nu_per_alpha[phase_a],
+              boundary_viscous_force(boundary, kernel, f.alpha[a] * wall_nu_per_alpha[phase_a],
                                      f.density_mid[a], s.density[k], s.mass[k], x_ak, v_ak, r);
         force -= mass[phase_a] * acceleration_a;
       }
