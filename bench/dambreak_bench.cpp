@@ -93,9 +93,9 @@ double median(std::vector<double> values) {
 
 int main(int argc, char** argv) {
   const std::string source = SLAMSPH_SOURCE_DIR;
-  const std::vector<std::string> dam_break{"tank.width=4.0",  "tank.lid_height=1.0",
-                                           "water.depth=2.0", "water.width=1.0",
-                                           "time.settle=0",   "output.snapshot_interval=0"};
+  const std::vector<std::string> dam_break{
+      "tank.width=4.0", "tank.lid_height=1.0", "water.depth=2.0",           "water.width=1.0",
+      "time.settle=0",  "water.gate=false",    "output.snapshot_interval=0"};
   auto with = [](std::vector<std::string> sets, const std::string& set) {
     sets.push_back(set);
     return sets;

@@ -48,6 +48,8 @@ def run(case, sets, out, threads, reuse):
         subprocess.run(cmd, capture_output=True, text=True)
     summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
     rc = 0 if summary.get("status") == "completed" else 3
+    if not (out / "timeseries.csv").exists():  # refused before it started
+        return 2, summary, {}, ["the case was refused (see slamsph check)"]
     with open(out / "timeseries.csv", newline="") as f:
         reader = csv.reader(f)
         header = [h.split(" ")[0] for h in next(reader)]

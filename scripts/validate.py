@@ -278,7 +278,8 @@ class DamBreak(Case):
     title = "Dam break, water only"
     reference = ("Martin & Moyce (1952) front Z = x/a and column height H/(2a) against "
                  "T = t√(2g/a), and Koshizuka & Oka (1996) (method.md §3 case 3). Pass: Z(T) and "
-                 "H(T) within 10 % of Martin & Moyce for T ≤ 3.")
+                 "H(T) within 10 % of Martin & Moyce for T ≤ 3. The column settles for 0.3 s "
+                 "behind a gate that opens at t = 0 (`water.gate`, docs/method.md C19).")
     known_quick_failures = ("front", "column")
     known = ("With the paper's α = 0.5 (ν = α h c / 8 ≈ 0.02–0.04 m²/s, a Reynolds number of order "
              "20–50) the collapse is strongly viscous: the front lags Martin & Moyce and the column "
@@ -293,10 +294,11 @@ class DamBreak(Case):
         data, summary = results[""]
         a, dp = 0.25, (0.0125 if quick else 0.005)
         scale = math.sqrt(2 * G / a)
-        T = [ti * scale for ti in data["t"]]
-        x0 = data["water_front"][0]
-        Z = [1.0 + (x - x0) / a for x in data["water_front"]]
-        H = [(hc + 0.5 * dp) / (2 * a) for hc in data["water_column"]]
+        released = [i for i, ti in enumerate(data["t"]) if ti >= 0.0]  # after the gate opens
+        T = [data["t"][i] * scale for i in released]
+        x0 = data["water_front"][released[0]]
+        Z = [1.0 + (data["water_front"][i] - x0) / a for i in released]
+        H = [(data["water_column"][i] + 0.5 * dp) / (2 * a) for i in released]
         ez = max(abs(interpolate(T, Z, tm) / zm - 1) for tm, zm in MM_FRONT if tm <= 3)
         eh = max(abs(interpolate(T, H, tm) / hm - 1) for tm, hm in MM_HEIGHT if tm <= 3)
         metrics = [Metric("front: max |Z/Z_MM − 1|, T ≤ 3", ez, "≤ 10 %", ez <= 0.10),
@@ -464,8 +466,10 @@ class Convergence(Case):
         a = 0.25
         for dp in self.resolutions(quick)["dam_break"]:
             data, _ = results[f"dam_break_{dp}"]
-            T = [ti * math.sqrt(2 * G / a) for ti in data["t"]]
-            Z = [1.0 + (x - data["water_front"][0]) / a for x in data["water_front"]]
+            released = [i for i, ti in enumerate(data["t"]) if ti >= 0.0]  # after the gate opens
+            T = [data["t"][i] * math.sqrt(2 * G / a) for i in released]
+            Z = [1.0 + (data["water_front"][i] - data["water_front"][released[0]]) / a
+                 for i in released]
             errors["dam_break"].append(
                 (dp, max(abs(interpolate(T, Z, tm) / zm - 1) for tm, zm in MM_FRONT if tm <= 3)))
         metrics = []

@@ -15,7 +15,8 @@ slamsph=$1 cases=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 failures=0
 fail() { echo "FAIL $1"; failures=$((failures + 1)); }
-dam=(--set resolution.dp=0.02 --set output.snapshot_interval=0 --set output.interval=0.001)
+dam=(--set resolution.dp=0.02 --set water.gate=false --set time.settle=0 --set output.snapshot_interval=0
+     --set output.interval=0.001)
 plate=(--set resolution.dp=0.02 --set air.enabled=false --set time.settle=0
        --set plate.drop_height=0.01 --set time.end=0.03 --set output.snapshot_interval=0
        --set output.interval=0.002)

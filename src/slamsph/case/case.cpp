@@ -345,6 +345,11 @@ void resolve_and_validate(Case& c) {
   if (c.water_width > c.tank_width + 1e-12)
     v.fail("water.width",
            fmt::format("({} m) is wider than the tank ({} m)", c.water_width, c.tank_width));
+  if (c.water_gate) {
+    if (!c.water_enabled || c.water_width > c.tank_width - 4.0 * c.dp)
+      v.fail("water.gate", "needs a water block at least 4 dp narrower than the tank");
+    if (!(c.settle_time > 0.0)) v.fail("water.gate", "needs a settling stage (time.settle > 0)");
+  }
   if (!is_set(c, "physics.water_sound_speed")) {
     const double fall_height = c.plate_enabled ? c.plate_drop_height : c.water_depth;
     c.water_sound_speed = 10.0 * std::sqrt(2.0 * c.gravity * fall_height);

@@ -37,6 +37,7 @@ struct Case {
   bool water_enabled = true;
   double water_depth = 0.6; // still-water level [m]
   double water_width = 0.0; // [m], derived: the tank width; the block starts at the left wall
+  bool water_gate = false;  // hold the block's free side with a wall while settling (dam break)
 
   // [air]
   bool air_enabled = true;

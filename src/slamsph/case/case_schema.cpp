@@ -42,6 +42,11 @@ const std::vector<KeySpec>& schema_table() {
        "Still-water depth (block height) from the tank bottom.", nullptr},
       {"water.width", &Case::water_width, "m", "Width of the water block, from the left wall.",
        "tank.width"},
+      {"water.gate", &Case::water_gate, "-",
+       "Hold the block's free side with a gate (a wall of tank particles, the tank's layers, "
+       "spacing and stand-off) during settling, removed at release, as in a dam-break experiment "
+       "(docs/method.md C19). Needs water.width < tank.width and time.settle > 0.",
+       nullptr},
       {"air.enabled", &Case::air_enabled, "-",
        "Fill the rest of the tank with air (the with/without-air switch).", nullptr},
       {"air.clearance", &Case::air_clearance, "dp",

@@ -50,6 +50,7 @@ struct FluidParticles {
 };
 
 inline constexpr std::int32_t tank_body = -1;
+inline constexpr std::int32_t gate_body = -2; // the dam-break gate, removed at release
 
 /// Boundary-force particles: the tank (body = -1) and rigid bodies (body >= 0).
 template <int Dim>
@@ -79,6 +80,20 @@ struct SolidParticles {
 
   void reorder(const std::vector<std::uint32_t>& order, std::vector<Vec<Dim>>& vec_scratch,
                std::vector<double>& scalar_scratch);
+
+  /// Removes the particles of one body (the gate at release); the others keep their order.
+  void remove_body(std::int32_t body_index) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < size(); ++k) {
+      if (body[k] == body_index) continue;
+      position[kept] = position[k], velocity[kept] = velocity[k];
+      body_offset[kept] = body_offset[k], force[kept] = force[k];
+      mass[kept] = mass[k], density[kept] = density[k], body[kept] = body[k], id[kept] = id[k];
+      ++kept;
+    }
+    position.resize(kept), velocity.resize(kept), body_offset.resize(kept), force.resize(kept);
+    mass.resize(kept), density.resize(kept), body.resize(kept), id.resize(kept);
+  }
 };
 
 namespace detail {

@@ -139,7 +139,24 @@ void build_plate(const Case& c, Scene<2>& scene) {
   scene.bodies.push_back(plate);
 }
 
-/// Distance from x to the nearest solid surface line (tank inner layer or plate rectangle).
+/// The gate (water.gate, docs/method.md C19): `layers` columns of tank particles from the bottom
+/// layer to the lid layer, the first at the tank's stand-off beyond the water block's free side.
+void build_gate(const Case& c, Scene<2>& scene, double water_face_x) {
+  const double offset = c.wall_layer_offset * c.dp;
+  const double spacing = c.boundary_spacing();
+  const double mass = c.tank_particle_mass_scale * c.water_density * spacing * spacing;
+  const std::vector<double> ys =
+      spaced_points(scene.tank.inner_layer_lower[1], scene.tank.inner_layer_upper[1], spacing);
+  for (int layer = 0; layer < c.tank_layers; ++layer)
+    for (std::size_t j = 1; j + 1 < ys.size(); ++j)
+      scene.solids.add({water_face_x + offset + layer * spacing, ys[j]}, mass, c.water_density,
+                       gate_body, {});
+  scene.tank.gate = true;
+  scene.tank.gate_inner_x = water_face_x + offset;
+  scene.tank.gate_outer_x = water_face_x + offset + (c.tank_layers - 1) * spacing;
+}
+
+/// Distance from x to the nearest solid surface line (tank inner layer, gate or plate rectangle).
 double distance_to_solids(const Scene<2>& scene, const Vec2& x) {
   double distance = 1e300;
   if (scene.tank.present) {
@@ -148,6 +165,9 @@ double distance_to_solids(const Scene<2>& scene, const Vec2& x) {
     distance = std::min({x[0] - lo[0], hi[0] - x[0], x[1] - lo[1]});
     if (scene.tank.lid) distance = std::min(distance, hi[1] - x[1]);
   }
+  if (scene.tank.gate)
+    distance = std::min(
+        distance, std::max({scene.tank.gate_inner_x - x[0], 0.0, x[0] - scene.tank.gate_outer_x}));
   for (const auto& body : scene.bodies) {
     const Vec2 lo = body.lower();
     const Vec2 hi = body.upper();
@@ -183,6 +203,7 @@ Scene<2> build_scene(const Case& c) {
   const PhaseConstants& water = scene.phases[static_cast<int>(Phase::water)];
   const PhaseConstants& air = scene.phases[static_cast<int>(Phase::air)];
   const double clearance = c.air_clearance * dp - 1e-9;
+  if (c.water_gate) build_gate(c, scene, x0 + water_columns * dp);
 
   for (int j = 0; j < tank_rows; ++j)
     for (int i = 0; i < tank_columns; ++i) {

@@ -19,6 +19,11 @@ struct TankGeometry {
   bool lid = false;
   Vec<Dim> inner_layer_lower{};
   Vec<Dim> inner_layer_upper{};
+  // The dam-break gate (water.gate): a slab of wall layers x in [gate_inner_x, gate_outer_x]
+  // from floor to lid, present until release.
+  bool gate = false;
+  double gate_inner_x = 0.0;
+  double gate_outer_x = 0.0;
 };
 
 template <int Dim>

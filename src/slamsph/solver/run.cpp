@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -175,6 +176,13 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                                         checkpoint_path.string(),
                                         (out_dir / "case.resolved.toml").string()));
     Scene<2>& scene = solver.scene();
+    const bool gate_opened =
+        std::none_of(checkpoint.solids.body.begin(), checkpoint.solids.body.end(),
+                     [](std::int32_t b) { return b == gate_body; });
+    if (scene.tank.gate && gate_opened) { // resumed after release: the gate has gone
+      scene.solids.remove_body(gate_body);
+      scene.tank.gate = false;
+    }
     if (checkpoint.fluid.size() != scene.fluid.size() ||
         checkpoint.solids.size() != scene.solids.size() ||
         checkpoint.bodies.size() != scene.bodies.size())

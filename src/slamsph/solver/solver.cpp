@@ -80,6 +80,11 @@ void Solver<Dim>::step(double dt) {
   for (auto& body : scene_.bodies)
     if (time_ + 0.5 * dt >= settings_.release_time && body.held && body.free_axes != Vec<Dim>{})
       body.held = false; // release at t = 0 (bodies with no free axis stay held)
+  if (scene_.tank.gate && time_ + 0.5 * dt >= settings_.release_time) {
+    scene_.solids.remove_body(gate_body); // the dam-break gate opens at release
+    scene_.tank.gate = false;
+    solids_changed_ = true;
+  }
   drift_half(dt);
   evaluate_forces();
   kick_and_drift(dt);
@@ -153,7 +158,8 @@ void Solver<Dim>::build_neighbours() {
     if (!fluid_grid_.contains(f.position[a])) fail_particle(a, "left the domain");
   fluid_grid_.sort(f.position, order_);
   f.reorder(order_, vec_scratch_, scalar_scratch_);
-  if (!scene_.bodies.empty() || step_count_ == 0) {
+  if (!scene_.bodies.empty() || step_count_ == 0 || solids_changed_) {
+    solids_changed_ = false;
     auto& s = scene_.solids;
     for (std::size_t k = 0; k < s.size(); ++k)
       if (!solid_grid_.contains(s.position[k]))

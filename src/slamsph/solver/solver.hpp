@@ -85,6 +85,7 @@ public:
     last_time_step_ = clock.last_time_step;
     initial_time_step_ = clock.initial_time_step;
     boundary_work_ = clock.boundary_work;
+    solids_changed_ = true; // the caller has replaced the solid particles: sort them again
   }
   /// Recomputes pressure, rates and reactions at the current state without advancing (tests).
   void evaluate_rates();
@@ -120,6 +121,7 @@ private:
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle, set with the pressure
   std::vector<Vec<Dim>> solid_acceleration_; // part of F^{n+1/2} from solid particles, per fluid
   double boundary_work_ = 0.0;
+  bool solids_changed_ = false; // solid particles added, removed or replaced since the last sort
   double max_sound_speed_ = 0.0;
   double time_ = 0.0;
   double last_time_step_ = 0.0;
