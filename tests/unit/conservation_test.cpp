@@ -40,6 +40,24 @@ Vec2 momentum(const Scene<2>& scene) {
   return p;
 }
 
+// Water, air, tank and a plate 5 mm above the water, all within each other's reach.
+Case plate_near_water() {
+  return test::make_case(R"(
+[tank]
+width = 0.4
+lid_height = 0.1
+[water]
+depth = 0.1
+[plate]
+width = 0.2
+mass = 27.7
+drop_height = 0.005
+[physics]
+water_sound_speed = 14.0
+)",
+                         {"resolution.dp=0.01"});
+}
+
 double momentum_scale(const Scene<2>& scene) {
   double s = 0.0;
   for (std::size_t a = 0; a < scene.fluid.size(); ++a)
@@ -80,20 +98,7 @@ TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   // Water, air, tank and plate close together, random velocities: the fluid's total momentum rate
   // from solids equals minus the sum of the reactions on the solid particles, with and without
   // the boundary viscosity on air (physics.air_wall_viscosity, docs/method.md C18).
-  const Case c = test::make_case(R"(
-[tank]
-width = 0.4
-lid_height = 0.1
-[water]
-depth = 0.1
-[plate]
-width = 0.2
-mass = 27.7
-drop_height = 0.005
-[physics]
-water_sound_speed = 14.0
-)",
-                                 {"resolution.dp=0.01"});
+  const Case c = plate_near_water();
   Scene<2> scene = build_scene(c);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);
@@ -124,20 +129,7 @@ INSTANTIATE_TEST_SUITE_P(AirWallViscosity, FluidSolid, ::testing::Values(true, f
 TEST(FluidSolid, AirSlipRemovesOnlyTheAirsBoundaryViscosity) {
   // physics.air_wall_viscosity = false: air particles next to a moving plate lose the boundary
   // viscosity (their acceleration changes), water particles keep theirs (unchanged to the bit).
-  const Case c = test::make_case(R"(
-[tank]
-width = 0.4
-lid_height = 0.1
-[water]
-depth = 0.1
-[plate]
-width = 0.2
-mass = 27.7
-drop_height = 0.005
-[physics]
-water_sound_speed = 14.0
-)",
-                                 {"resolution.dp=0.01"});
+  const Case c = plate_near_water();
   std::vector<std::vector<Vec2>> accelerations;
   std::vector<Phase> phases;
   for (const bool wall_viscosity : {true, false}) {

@@ -363,22 +363,29 @@ void Solver<Dim>::kick_and_drift(double dt) {
   const double damping =
       midpoint_time < settings_.damping_end_time ? std::exp(-settings_.damping_rate * dt) : 1.0;
   const bool switched = settings_.viscosity_switch;
-  // Work of the fluid-solid forces over the step (energy budget, method.md §1.10): the force
-  // times the step's displacement dt (v^n + v^{n+1})/2, summed in index order (thread-independent).
-  double work = 0.0; // power, times dt below
-  for (std::size_t a = 0; a < n; ++a) {
-    const Vec<Dim> next_velocity = (f.velocity[a] + dt * f.acceleration[a]) * damping;
-    work += scene_.phase_of(f.phase[a]).particle_mass *
-            dot(solid_acceleration_[a], 0.5 * (f.velocity[a] + next_velocity));
-  }
+  // With the kick, the work of the fluid-solid forces over the step (energy budget, method.md
+  // §1.10): m_a f^s_a . (v^n + v^{n+1})/2, the power, summed per fixed block of particles and the
+  // blocks in order, so that the total does not depend on the thread count.
+  constexpr std::size_t block = 4096;
+  work_per_block_.assign((n + block - 1) / block, 0.0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
-    f.velocity[a] = (f.velocity[a] + dt * f.acceleration[a]) * damping;
-    f.position[a] += half * f.velocity[a];
-    const double eps = dt * f.density_rate[a] / f.density_mid[a];
-    f.density[a] *= (2.0 + eps) / (2.0 - eps);
-    if (switched) f.alpha[a] = switched_alpha(a, dt);
+  for (std::size_t first = 0; first < n; first += block) {
+    double power = 0.0;
+    for (std::size_t a = first; a < std::min(first + block, n); ++a) {
+      const Vec<Dim> start_velocity = f.velocity[a];
+      f.velocity[a] = (start_velocity + dt * f.acceleration[a]) * damping;
+      power += scene_.phase_of(f.phase[a]).particle_mass *
+               dot(solid_acceleration_[a], 0.5 * (start_velocity + f.velocity[a]));
+      f.position[a] += half * f.velocity[a];
+      const double eps = dt * f.density_rate[a] / f.density_mid[a];
+      f.density[a] *= (2.0 + eps) / (2.0 - eps);
+      if (switched) f.alpha[a] = switched_alpha(a, dt);
+    }
+    work_per_block_[first / block] = power;
   }
+  double work = 0.0; // power of every fluid-solid force, times dt below
+  for (const double power : work_per_block_)
+    work += power;
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
     if (!body.held) {

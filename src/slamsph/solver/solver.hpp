@@ -121,6 +121,7 @@ private:
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle, set with the pressure
   std::vector<Vec<Dim>> solid_acceleration_; // part of F^{n+1/2} from solid particles, per fluid
   double boundary_work_ = 0.0;
+  std::vector<double> work_per_block_; // the kick's partial sums of the fluid-solid power
   bool solids_changed_ = false; // solid particles added, removed or replaced since the last sort
   double max_sound_speed_ = 0.0;
   double time_ = 0.0;
