@@ -255,16 +255,23 @@ class SqueezeFloor(Case):
                  "= 39.8 m/s. Issue requirement at dp = 0.0033: peak speed within 5 % for B = 0.45.")
     full_only = True
 
+    dp = 0.0033  # the issue's resolution; --squeeze-dp changes it (the page says which ran)
+
     def runs(self, quick):
-        return {"": ("cases/validation/squeeze_floor.toml", ["resolution.dp=0.0033"])}
+        return {"": ("cases/validation/squeeze_floor.toml", [f"resolution.dp={self.dp}"])}
 
     def evaluate(self, results, quick, plot_path):
         data, summary = results[""]
         peak_model, gap_model, _ = squeeze_model(62.5, 0.45, RHO_A, 0.1)
         td = summary["touchdown"]
         err = td["speed"] / peak_model - 1
+        edge_model = math.sqrt(3 * (62.5 / 0.45) * G / (2 * RHO_A))  # u*, width-independent
+        edge = td["max_air_speed"] / edge_model - 1
         metrics = [Metric("peak speed / model − 1", err, "|·| ≤ 5 %", abs(err) <= 0.05),
-                   Metric("gap at peak speed (SPH)", td["gap"], f"model {gap_model * 1e3:.1f} mm", True, "m")]
+                   Metric("largest air speed at the speed peak / u* − 1", edge, "|·| ≤ 30 %",
+                          abs(edge) <= 0.30),
+                   Metric("gap at peak speed (SPH, reported)", td["gap"],
+                          f"model {gap_model * 1e3:.1f} mm", None, "m")]
         fig, ax = plt.subplots(figsize=(6, 3.6))
         ax.plot(data["plate_gap"], [-v for v in data["plate_velocity"]], lw=1, label="slamsph")
         ax.axhline(peak_model, color="k", ls="--", lw=0.8, label=f"model peak {peak_model:.3f} m/s")
@@ -335,7 +342,7 @@ class DamBreakAir(Case):
              "rolls over single air particles at the floor.")
 
     def dp(self, quick):
-        return 0.03 if quick else 0.015
+        return 0.03 if quick else 0.02
 
     def runs(self, quick):
         sets = [f"resolution.dp={self.dp(quick)}", "output.snapshot_interval=0.1"]
@@ -517,8 +524,11 @@ def main():
     parser.add_argument("--only", default="")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--no-run", action="store_true", help="re-evaluate the existing runs")
+    parser.add_argument("--squeeze-dp", type=float, default=SqueezeFloor.dp,
+                        help="resolution of the squeeze-film case (default: the issue's 0.0033)")
     args = parser.parse_args()
     quick = args.quick
+    SqueezeFloor.dp = args.squeeze_dp
     only = set(filter(None, args.only.split(",")))
     cases = [c for c in CASES if (not only or c.name in only) and not (quick and c.full_only)]
     base = ROOT / "build" / ("validation-quick" if quick else "validation-full")
