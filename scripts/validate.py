@@ -573,6 +573,14 @@ def main():
         if failed_runs:
             metrics, fig = [Metric(f"run {label or case.name}", o[0], "exit 0", False)
                             for label, o in failed_runs.items()], None
+            if not quick:  # the full page also shows how far a stopped run got, where it can
+                try:
+                    results = {label: read_run(o[3]) for label, o in runs.items()}
+                    partial, fig = case.evaluate(results, quick, plots)
+                    metrics += [Metric(m.name + " (up to the stop)", m.value, m.limit_text,
+                                       m.passed, m.unit) for m in partial]
+                except (OSError, KeyError, ValueError, IndexError):
+                    fig = None
         else:
             results = {label: read_run(o[3]) for label, o in runs.items()}
             metrics, fig = case.evaluate(results, quick, plots)
@@ -596,7 +604,9 @@ def main():
             lines.append(f"- run{(' ' + label) if label else ''}: `slamsph run {o[4]} "
                          + " ".join(f"--set {s}" for s in o[5]) + f"` — exit {o[0]}, {o[2]:.0f} s wall")
             if o[0] != 0:
-                lines.append(f"  - stopped: `{o[1].strip().splitlines()[-1] if o[1].strip() else ''}`")
+                stderr = o[1].strip().splitlines()
+                reason = next((l for l in stderr if "stopped" in l), stderr[-1] if stderr else "")
+                lines.append(f"  - stopped: `{reason}`")
         lines += ["", "| metric | value | tolerance | |", "| --- | --- | --- | --- |"]
         for m in metrics:
             value = f"{m.value:.4g}" + (f" {m.unit}" if m.unit else "")
