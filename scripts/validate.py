@@ -235,16 +235,21 @@ def squeeze_model(M, B, rho, h0, dt=1e-6):
     L = 0.5 * B
     h, V, t = h0, 0.0, 0.0
     best = (0.0, h0, 0.0)
+    curve = []  # (gap, speed) every 1000 steps
+    steps = 0
     while h > 1e-5:
         a = (M * G - (4.0 / 3.0) * rho * L ** 3 * V * V / (h * h)) / (M + (2.0 / 3.0) * rho * L ** 3 / h)
         V += a * dt
         h -= V * dt
         t += dt
+        steps += 1
+        if steps % 1000 == 0:
+            curve.append((h, V))
         if V > best[0]:
             best = (V, h, t)
         elif V < 0.5 * best[0]:
             break
-    return best  # (peak speed, gap at the peak, time)
+    return best + (curve,)  # (peak speed, gap at the peak, time, the model's V(h))
 
 
 class SqueezeFloor(Case):
@@ -262,7 +267,7 @@ class SqueezeFloor(Case):
 
     def evaluate(self, results, quick, plot_path):
         data, summary = results[""]
-        peak_model, gap_model, _ = squeeze_model(62.5, 0.45, RHO_A, 0.1)
+        peak_model, gap_model, _, curve = squeeze_model(62.5, 0.45, RHO_A, 0.1)
         td = summary["touchdown"]
         err = td["speed"] / peak_model - 1
         edge_model = math.sqrt(3 * (62.5 / 0.45) * G / (2 * RHO_A))  # u*, width-independent
@@ -274,7 +279,7 @@ class SqueezeFloor(Case):
                           f"model {gap_model * 1e3:.1f} mm", None, "m")]
         fig, ax = plt.subplots(figsize=(6, 3.6))
         ax.plot(data["plate_gap"], [-v for v in data["plate_velocity"]], lw=1, label="slamsph")
-        ax.axhline(peak_model, color="k", ls="--", lw=0.8, label=f"model peak {peak_model:.3f} m/s")
+        ax.plot(*zip(*curve), "k--", lw=0.8, label=f"squeeze-film model (peak {peak_model:.3f} m/s)")
         ax.set_xlabel("gap above floor [m]"), ax.set_ylabel("descent speed [m/s]"), ax.set_xlim(0, 0.1)
         ax.legend()
         return metrics, fig
