@@ -30,7 +30,6 @@ OPTION_SETS = {
     "air alpha 0.05": ["physics.air_alpha=0.05"],
     "Morris-Monaghan switch (alpha_min 0.05, decay 0.2)": ["physics.viscosity_switch=morris_monaghan"],
     "air slips along solids (no air wall viscosity)": ["physics.air_wall_viscosity=false"],
-    "c_W = 20 (c_A = 286 m/s; all three cases default to 14)": ["physics.water_sound_speed=20"],
 
 }
 
