@@ -49,12 +49,16 @@ std::vector<double> spaced_points(double a, double b, double spacing) {
   return points;
 }
 
+// Tank (and gate) particles: rho_k = rho_W (method.md §1.5); the mass, which only enters the
+// boundary force's factor m_k / (m_a + m_k), may be scaled (tank.particle_mass_scale, C16).
+double tank_particle_mass(const Case& c) {
+  return c.tank_particle_mass_scale * c.water_density * c.boundary_spacing() * c.boundary_spacing();
+}
+
 void build_tank(const Case& c, Scene<2>& scene) {
   const double offset = c.wall_layer_offset * c.dp;
   const double spacing = c.boundary_spacing();
-  // Tank: rho_k = rho_W (method.md §1.5); the mass, which only enters the boundary force's
-  // factor m_k / (m_a + m_k), may be scaled (tank.particle_mass_scale, docs/method.md C16).
-  const double mass = c.tank_particle_mass_scale * c.water_density * spacing * spacing;
+  const double mass = tank_particle_mass(c);
   const double x_left = -0.5 * c.tank_width - offset;
   const double x_right = 0.5 * c.tank_width + offset;
   const double y_bottom = -offset;
@@ -144,7 +148,7 @@ void build_plate(const Case& c, Scene<2>& scene) {
 void build_gate(const Case& c, Scene<2>& scene, double water_face_x) {
   const double offset = c.wall_layer_offset * c.dp;
   const double spacing = c.boundary_spacing();
-  const double mass = c.tank_particle_mass_scale * c.water_density * spacing * spacing;
+  const double mass = tank_particle_mass(c);
   const std::vector<double> ys =
       spaced_points(scene.tank.inner_layer_lower[1], scene.tank.inner_layer_upper[1], spacing);
   for (int layer = 0; layer < c.tank_layers; ++layer)
