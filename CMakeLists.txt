@@ -20,6 +20,12 @@ find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# Neither of the first two flags changes a result: sqrt is correctly rounded with or without
+# errno, and no code reads the floating-point exception flags. Without them the pair loop cannot
+# use SIMD sqrt and divisions (a branch-free select of two quotients needs both computed).
+# -ffp-contract=off: no fused multiply-add contraction, so that the pair sum compiled for each
+# x86-64 level (solver/fluid_pairs.cpp) rounds alike, and results do not depend on the machine.
+add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 # Release: optimise for the build machine's own ISA only when asked (reproducible default).
 option(SLAMSPH_NATIVE "Compile with -march=native" OFF)
 if(SLAMSPH_NATIVE)
@@ -31,6 +37,7 @@ add_library(slamsph_core STATIC
   src/slamsph/case/case_schema.cpp
   src/slamsph/scene/scene.cpp
   src/slamsph/solver/solver.cpp
+  src/slamsph/solver/fluid_pairs.cpp
   src/slamsph/solver/run.cpp
   src/slamsph/observe/observers.cpp
   src/slamsph/io/vtk.cpp

@@ -12,6 +12,7 @@ add_executable(slamsph_unit_tests
   unit/diagnosis_test.cpp
   unit/observers_test.cpp
   unit/render_test.cpp
+  unit/fluid_pairs_test.cpp
 )
 target_link_libraries(slamsph_unit_tests PRIVATE slamsph_core GTest::gtest_main)
 gtest_discover_tests(slamsph_unit_tests PROPERTIES LABELS unit)

@@ -77,14 +77,16 @@ public:
       order[cursor_[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
+  /// Rows of cells in the stencil: each is one contiguous range of particles.
+  static constexpr int stencil_rows = Dim == 2 ? 3 : 9;
+
   /// Calls visit(begin, end) for each contiguous range of particles in the 3^Dim cells around x.
   template <class Visit>
   void for_each_neighbour_range(const Vec<Dim>& x, Visit&& visit) const {
     const std::array<int, Dim> centre = cell_coordinates(x);
     const int x_low = std::max(centre[0] - 1, 0);
     const int x_high = std::min(centre[0] + 1, counts_[0] - 1);
-    constexpr int rows = Dim == 2 ? 3 : 9;
-    for (int row = 0; row < rows; ++row) {
+    for (int row = 0; row < stencil_rows; ++row) {
       std::array<int, Dim> cell = centre;
       int offset = row;
       bool inside = true;

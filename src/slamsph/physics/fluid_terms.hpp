@@ -44,10 +44,33 @@ inline double unlike_phase_viscosity_ratio(double nu_a, double nu_b, double dens
   return 2.0 * nu_a * nu_b / (nu_a * density_a + nu_b * density_b);
 }
 
+// [nu/rho]_ab of eqs. 7-8 as numerator / denominator, so that a SIMD pair loop that evaluates
+// both forms and selects one divides once: like phases (nu_a + nu_b) / (rho_a + rho_b), unlike
+// phases 2 nu_a nu_b / (nu_a rho_a + nu_b rho_b).
+struct ViscosityRatio {
+  double numerator;
+  double denominator;
+};
+inline ViscosityRatio like_phase_viscosity_fraction(double nu_a, double nu_b, double density_a,
+                                                    double density_b) {
+  return {nu_a + nu_b, density_a + density_b};
+}
+inline ViscosityRatio unlike_phase_viscosity_fraction(double nu_a, double nu_b, double density_a,
+                                                      double density_b) {
+  return {2.0 * nu_a * nu_b, nu_a * density_a + nu_b * density_b};
+}
+
 // Viscosity (paper eq. 6): Pi_ab = -8 [nu/rho]_ab (v_ab . x_ab) / (r h), given 8/h
 inline double viscosity_term(double viscosity_ratio, double v_ab_dot_x_ab, double r,
                              double eight_over_smoothing_length) {
   return -eight_over_smoothing_length * viscosity_ratio * v_ab_dot_x_ab / r;
+}
+
+// The same with [nu/rho]_ab as a fraction: one division for the ratio and 1/r together.
+inline double viscosity_term(const ViscosityRatio& viscosity_ratio, double v_ab_dot_x_ab, double r,
+                             double eight_over_smoothing_length) {
+  return -eight_over_smoothing_length * viscosity_ratio.numerator * v_ab_dot_x_ab /
+         (viscosity_ratio.denominator * r);
 }
 
 } // namespace slamsph

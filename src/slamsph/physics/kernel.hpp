@@ -5,6 +5,8 @@
 #include "slamsph/core/constants.hpp"
 #include "slamsph/core/vec.hpp"
 
+#include <algorithm>
+
 namespace slamsph {
 
 /// Wendland C2 kernel in Dim dimensions, support radius 2h.
@@ -45,6 +47,13 @@ struct WendlandC2 {
     const double q = r * inverse_smoothing_length;
     if (q >= 2.0) return 0.0;
     const double s = 1.0 - 0.5 * q;
+    return gradient_normalisation * s * s * s;
+  }
+
+  /// The same F(r) without a branch, for SIMD pair loops: (1 - q/2) is clamped at zero, so F is
+  /// exactly zero for q >= 2.
+  double gradient_factor_unchecked(double r) const {
+    const double s = std::max(1.0 - 0.5 * r * inverse_smoothing_length, 0.0);
     return gradient_normalisation * s * s * s;
   }
 

@@ -1,5 +1,7 @@
 #include "slamsph/solver/solver.hpp"
 
+#include "slamsph/solver/fluid_pairs.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -177,10 +179,12 @@ void Solver<Dim>::compute_pressure() {
   auto& f = scene_.fluid;
   const std::size_t n = f.size();
   inverse_density_.resize(n);
+  phase_index_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
     inverse_density_[a] = 1.0 / f.density_mid[a];
+    phase_index_[a] = static_cast<double>(f.phase[a]);
   }
 }
 
@@ -207,7 +211,16 @@ void Solver<Dim>::compute_fluid_rates() {
       interface_coefficients[p][q] = interface_coefficient(
           settings_.epsilon, scene_.phases[p].rest_density, scene_.phases[q].rest_density);
   }
-  const double* inverse_density = inverse_density_.data();
+  static_assert(phase_count == 2, "the pair sum selects between a particle's phase and the other");
+  FluidPairFields<Dim> fields;
+  fields.position = f.position.data();
+  fields.velocity = f.velocity_predicted.data();
+  fields.density = f.density_mid.data();
+  fields.inverse_density = inverse_density_.data();
+  fields.pressure = f.pressure.data();
+  fields.alpha = f.alpha.data();
+  fields.phase_index = phase_index_.data();
+  fields.count = n;
   solid_acceleration_.resize(n);
   const auto& kernel = kernel_;
   const auto& boundary = settings_.boundary;
@@ -221,45 +234,32 @@ void Solver<Dim>::compute_fluid_rates() {
     const Vec<Dim> x_a = f.position[a];
     const Vec<Dim> v_a = f.velocity_predicted[a];
     const double rho_a = f.density_mid[a];
-    const double inverse_rho_a = inverse_density[a];
-    const double p_a = f.pressure[a];
     const int phase_a = static_cast<int>(f.phase[a]);
-    const double nu_a = f.alpha[a] * nu_per_alpha[phase_a];
     const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
-    Vec<Dim> acceleration{};
-    double density_rate = 0.0;
 
+    FluidPairConstants constants;
+    constants.own_mass = mass[phase_a];
+    constants.other_mass = mass[1 - phase_a];
+    constants.own_nu_per_alpha = nu_per_alpha[phase_a];
+    constants.other_nu_per_alpha = nu_per_alpha[1 - phase_a];
+    constants.unlike_interface_coefficient = interface_coefficients[phase_a][1 - phase_a];
+    constants.r_min = r_min;
+    constants.eight_over_smoothing_length = eight_over_h;
+    constants.approaching_only = ApproachingOnly;
+    const FluidPairParticle<Dim> particle{x_a,
+                                          v_a,
+                                          rho_a,
+                                          inverse_density_[a],
+                                          f.pressure[a],
+                                          f.alpha[a] * nu_per_alpha[phase_a],
+                                          phase_index_[a]};
+    std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges;
+    int range_count = 0;
     fluid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t b = begin; b < end; ++b) {
-        const Vec<Dim> x_ab = x_a - f.position[b];
-        const double r2 = dot(x_ab, x_ab);
-        if (r2 >= support_squared || b == a) continue;
-        const double r = std::sqrt(r2);
-        const double grad_factor = kernel.gradient_factor(r); // grad_a W_ab = grad_factor x_ab
-        const Vec<Dim> v_ab = v_a - f.velocity_predicted[b];
-        const double v_dot_x = dot(v_ab, x_ab);
-        const double rho_b = f.density_mid[b];
-        const double inverse_rho_b = inverse_density[b];
-        const int phase_b = static_cast<int>(f.phase[b]);
-
-        density_rate +=
-            continuity_term(rho_a, mass[phase_b] * inverse_rho_b, grad_factor * v_dot_x);
-
-        const double pressure_ab = pressure_term(p_a, f.pressure[b], inverse_rho_a, inverse_rho_b);
-        double bracket = pressure_ab;
-        if (phase_a != phase_b)
-          bracket += interface_term(interface_coefficients[phase_a][phase_b], pressure_ab);
-        if (!ApproachingOnly || v_dot_x < 0.0) {
-          const double nu_b = f.alpha[b] * nu_per_alpha[phase_b];
-          const double viscosity_ratio =
-              phase_a == phase_b ? like_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b)
-                                 : unlike_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b);
-          bracket += viscosity_term(viscosity_ratio, v_dot_x, std::max(r, r_min), eight_over_h);
-        }
-        // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
-        acceleration -= (mass[phase_b] * bracket * grad_factor) * x_ab;
-      }
+      ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
     });
+    const FluidPairSums<Dim> pair_sums =
+        sum_fluid_pairs(fields, constants, kernel, particle, ranges.data(), range_count);
 
     Vec<Dim> solid_acceleration{};
     solid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
@@ -281,8 +281,8 @@ void Solver<Dim>::compute_fluid_rates() {
     });
 
     solid_acceleration_[a] = solid_acceleration;
-    f.acceleration[a] = acceleration + solid_acceleration + gravity;
-    f.density_rate[a] = density_rate;
+    f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
+    f.density_rate[a] = pair_sums.density_rate;
   }
   closest_solid_distance_ = std::sqrt(closest_r2);
   if (first_too_close < n)

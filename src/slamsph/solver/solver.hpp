@@ -119,6 +119,8 @@ private:
   std::vector<Vec<Dim>> vec_scratch_;
   std::vector<double> scalar_scratch_;
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle, set with the pressure
+  std::vector<double>
+      phase_index_; // the phase as a double, so the SIMD pair loop has one lane width
   std::vector<Vec<Dim>> solid_acceleration_; // part of F^{n+1/2} from solid particles, per fluid
   double boundary_work_ = 0.0;
   std::vector<double> work_per_block_; // the kick's partial sums of the fluid-solid power

@@ -1,0 +1,70 @@
+// The fluid-fluid pair sum of one particle (paper eqs. 1, 3-8): the solver's hot loop, written so
+// that the compiler turns it into SIMD code, and compiled for several x86-64 levels with the best
+// one chosen at run time (fluid_pairs.cpp).
+#pragma once
+
+#include "slamsph/core/vec.hpp"
+#include "slamsph/physics/kernel.hpp"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace slamsph {
+
+/// Candidates per SIMD group (a multiple of every vector width in use). Each lane keeps its own
+/// partial sums, added in lane order at the end, so the sum order depends on the particle order
+/// alone: not on threads, instruction set or memory alignment.
+inline constexpr int pair_lanes = 8;
+
+/// What the pair sum reads of every fluid particle, as structure-of-arrays pointers.
+template <int Dim>
+struct FluidPairFields {
+  const Vec<Dim>* position = nullptr;
+  const Vec<Dim>* velocity = nullptr; // v*, the predicted velocity
+  const double* density = nullptr;    // rho^{n+1/2}
+  const double* inverse_density = nullptr;
+  const double* pressure = nullptr;
+  const double* alpha = nullptr;
+  const double* phase_index = nullptr; // the phase as a double: one lane width in the loop
+  std::size_t count = 0;
+};
+
+/// The constants of the sum for one particle's phase ("own") and the other phase.
+struct FluidPairConstants {
+  double own_mass = 0.0, other_mass = 0.0;
+  double own_nu_per_alpha = 0.0, other_nu_per_alpha = 0.0; // nu_i / alpha_i = h c_i / 8
+  double unlike_interface_coefficient = 0.0; // eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)|
+  double r_min = 0.0;                        // floor of r in the viscosity term
+  double eight_over_smoothing_length = 0.0;
+  bool approaching_only = false; // viscosity only for v_ab . x_ab < 0
+};
+
+/// The particle a whose sums are taken.
+template <int Dim>
+struct FluidPairParticle {
+  Vec<Dim> position, velocity;
+  double density = 0.0, inverse_density = 0.0, pressure = 0.0;
+  double nu = 0.0; // alpha_a h c_a / 8
+  double phase_index = 0.0;
+};
+
+/// A run of candidate particles [begin, end) (one stencil row of the cell grid).
+struct CandidateRange {
+  std::uint32_t begin = 0, end = 0;
+};
+
+template <int Dim>
+struct FluidPairSums {
+  Vec<Dim> acceleration;     // -sum_b m_b [ ... ] grad_a W_ab (paper eq. 3)
+  double density_rate = 0.0; // rho_a sum_b (m_b / rho_b) v_ab . grad_a W_ab (paper eq. 1)
+};
+
+/// The sums of particle a over the candidates in `ranges` (which may include a itself and
+/// particles beyond the support: both add exactly zero).
+FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
+                                 const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                                 const FluidPairParticle<2>& particle, const CandidateRange* ranges,
+                                 int range_count);
+
+} // namespace slamsph

@@ -1,0 +1,183 @@
+// The SIMD pair sum (solver/fluid_pairs.cpp) against the pair terms of paper eqs. 1, 3-8 summed
+// one neighbour at a time, as the spec writes them: the grouping into lanes, the padding lanes,
+// the evaluation of candidates outside the support and of a itself, and the one-division form of
+// the viscosity may change the last bits of each term, and nothing else.
+#include "slamsph/physics/fluid_terms.hpp"
+#include "slamsph/solver/fluid_pairs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace slamsph;
+
+namespace {
+
+struct Cloud {
+  std::vector<Vec<2>> position, velocity;
+  std::vector<double> density, inverse_density, pressure, alpha, phase_index;
+};
+
+constexpr double h = 0.01;
+constexpr double rest_density[2] = {1000.0, 1.29};
+constexpr double sound_speed[2] = {14.0, 140.0};
+constexpr double particle_mass[2] = {1000.0 * 1e-4, 1.29 * 1e-4};
+
+// n particles, about half air, in a square of side 5h (so that some candidates lie beyond 2h)
+Cloud make_cloud(std::size_t n, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Cloud c;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int phase = unit(random) < 0.5 ? 0 : 1;
+    c.position.push_back({{5 * h * unit(random), 5 * h * unit(random)}});
+    c.velocity.push_back({{unit(random) - 0.5, unit(random) - 0.5}});
+    const double rho = rest_density[phase] * (1.0 + 0.02 * (unit(random) - 0.5));
+    c.density.push_back(rho);
+    c.inverse_density.push_back(1.0 / rho);
+    c.pressure.push_back(rest_density[phase] * 100.0 * (unit(random) - 0.3));
+    c.alpha.push_back(0.05 + 0.5 * unit(random));
+    c.phase_index.push_back(phase);
+  }
+  return c;
+}
+
+FluidPairConstants constants_for(int phase, bool approaching_only) {
+  FluidPairConstants k;
+  k.own_mass = particle_mass[phase];
+  k.other_mass = particle_mass[1 - phase];
+  k.own_nu_per_alpha = h * sound_speed[phase] / 8.0;
+  k.other_nu_per_alpha = h * sound_speed[1 - phase] / 8.0;
+  k.unlike_interface_coefficient = interface_coefficient(0.08, rest_density[0], rest_density[1]);
+  k.r_min = 0.1 * h;
+  k.eight_over_smoothing_length = 8.0 / h;
+  k.approaching_only = approaching_only;
+  return k;
+}
+
+struct Reference {
+  Vec<2> acceleration;
+  double density_rate = 0.0;
+  Vec<2> acceleration_scale; // sum of |terms|, the size of the rounding the sum can carry
+  double density_rate_scale = 0.0;
+};
+
+// Paper eqs. 1 and 3 with eqs. 4-8, term by term, over the neighbours inside the support.
+Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<CandidateRange>& ranges,
+                        bool approaching_only) {
+  const WendlandC2<2> kernel(h);
+  const int phase_a = static_cast<int>(c.phase_index[a]);
+  const double nu_a = c.alpha[a] * h * sound_speed[phase_a] / 8.0;
+  const double interface = interface_coefficient(0.08, rest_density[0], rest_density[1]);
+  Reference sum;
+  for (const CandidateRange& range : ranges)
+    for (std::size_t b = range.begin; b < range.end; ++b) {
+      const Vec<2> x_ab = c.position[a] - c.position[b];
+      const double r = std::sqrt(dot(x_ab, x_ab));
+      if (b == a || r >= 2.0 * h) continue;
+      const int phase_b = static_cast<int>(c.phase_index[b]);
+      const Vec<2> grad_w = kernel.gradient(x_ab, r);
+      const Vec<2> v_ab = c.velocity[a] - c.velocity[b];
+      const double rho_a = c.density[a], rho_b = c.density[b];
+      const double continuity =
+          continuity_term(rho_a, particle_mass[phase_b] / rho_b, dot(v_ab, grad_w));
+      sum.density_rate += continuity;
+      sum.density_rate_scale += std::abs(continuity);
+      const double pressure = (c.pressure[a] + c.pressure[b]) / (rho_a * rho_b);
+      double bracket = pressure;
+      if (phase_a != phase_b) bracket += interface_term(interface, pressure);
+      if (!approaching_only || dot(v_ab, x_ab) < 0.0) {
+        const double nu_b = c.alpha[b] * h * sound_speed[phase_b] / 8.0;
+        const double ratio = phase_a == phase_b
+                                 ? like_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b)
+                                 : unlike_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b);
+        bracket += viscosity_term(ratio, dot(v_ab, x_ab), std::max(r, 0.1 * h), 8.0 / h);
+      }
+      for (int d = 0; d < 2; ++d) {
+        const double term = -particle_mass[phase_b] * bracket * grad_w[d];
+        sum.acceleration[d] += term;
+        sum.acceleration_scale[d] += std::abs(term);
+      }
+    }
+  return sum;
+}
+
+void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges,
+                       bool approaching_only) {
+  FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
+                            c.inverse_density.data(), c.pressure.data(), c.alpha.data(),
+                            c.phase_index.data(),     c.position.size()};
+  const WendlandC2<2> kernel(h);
+  for (std::size_t a = 0; a < c.position.size(); ++a) {
+    const int phase_a = static_cast<int>(c.phase_index[a]);
+    const FluidPairParticle<2> particle{
+        c.position[a],        c.velocity[a], c.density[a],
+        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
+        c.phase_index[a]};
+    const FluidPairSums<2> sums =
+        sum_fluid_pairs(fields, constants_for(phase_a, approaching_only), kernel, particle,
+                        ranges.data(), static_cast<int>(ranges.size()));
+    const Reference expected = reference_sum(c, a, ranges, approaching_only);
+    // a few roundings per term, summed in another order: 1e-13 of the sum of |terms|
+    EXPECT_NEAR(sums.density_rate, expected.density_rate, 1e-13 * expected.density_rate_scale)
+        << "particle " << a;
+    for (int d = 0; d < 2; ++d)
+      EXPECT_NEAR(sums.acceleration[d], expected.acceleration[d],
+                  1e-13 * expected.acceleration_scale[d])
+          << "particle " << a << ", component " << d;
+  }
+}
+
+} // namespace
+
+TEST(FluidPairs, SumMatchesTermByTermSumOverRangesOfEveryLength) {
+  const Cloud c = make_cloud(61, 7);
+  // lengths 0, 1, 7, 8, 9, 16 and 20: full groups, partial groups, a range that starts at 0 and
+  // one that ends at n, with particle a inside some of them
+  const std::vector<CandidateRange> ranges{{0, 9},   {9, 9},   {10, 11}, {11, 18},
+                                           {18, 26}, {26, 42}, {41, 61}};
+  expect_sums_match(c, ranges, false);
+  expect_sums_match(c, ranges, true);
+}
+
+TEST(FluidPairs, SumMatchesWithFewerParticlesThanLanes) {
+  const Cloud c = make_cloud(5, 11);
+  expect_sums_match(c, {{0, 5}}, false);
+  expect_sums_match(c, {{0, 2}, {2, 5}}, true);
+}
+
+TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {
+  // a second cloud far away (> 2h) joined to the candidates leaves every sum bit-identical
+  Cloud c = make_cloud(24, 3);
+  const Cloud far = make_cloud(24, 5);
+  for (std::size_t i = 0; i < far.position.size(); ++i) {
+    c.position.push_back(far.position[i] + Vec<2>{{1.0, 0.0}});
+    c.velocity.push_back(far.velocity[i]);
+    c.density.push_back(far.density[i]);
+    c.inverse_density.push_back(far.inverse_density[i]);
+    c.pressure.push_back(far.pressure[i]);
+    c.alpha.push_back(far.alpha[i]);
+    c.phase_index.push_back(far.phase_index[i]);
+  }
+  FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
+                            c.inverse_density.data(), c.pressure.data(), c.alpha.data(),
+                            c.phase_index.data(),     c.position.size()};
+  const WendlandC2<2> kernel(h);
+  const std::vector<CandidateRange> near_only{{0, 24}}, with_far{{0, 48}};
+  for (std::size_t a = 0; a < 24; ++a) {
+    const int phase_a = static_cast<int>(c.phase_index[a]);
+    const FluidPairParticle<2> particle{
+        c.position[a],        c.velocity[a], c.density[a],
+        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
+        c.phase_index[a]};
+    const FluidPairConstants k = constants_for(phase_a, false);
+    const FluidPairSums<2> near_sums =
+        sum_fluid_pairs(fields, k, kernel, particle, near_only.data(), 1);
+    const FluidPairSums<2> all_sums =
+        sum_fluid_pairs(fields, k, kernel, particle, with_far.data(), 1);
+    EXPECT_EQ(near_sums.density_rate, all_sums.density_rate);
+    EXPECT_EQ(near_sums.acceleration, all_sums.acceleration);
+  }
+}
