@@ -4,6 +4,7 @@ air and the P45 impact for each option set and writes a table of option set x ch
 
   /usr/bin/python3 scripts/air_options.py [--dp 0.01] [--threads 1] [--out build/air-options]
                                           [--reuse] [--table docs/validation/air_options.md]
+                                          [--only TEXT]
 
 Writes OUT/table.md (markdown) and prints it; --reuse reads the runs already finished in OUT (so a
 new option set runs only its own cases), --table also writes the table where validate.py puts it
@@ -30,7 +31,10 @@ OPTION_SETS = {
     "air alpha 0.05": ["physics.air_alpha=0.05"],
     "Morris-Monaghan switch (alpha_min 0.05, decay 0.2)": ["physics.viscosity_switch=morris_monaghan"],
     "air slips along solids (no air wall viscosity)": ["physics.air_wall_viscosity=false"],
-
+    # the time step: cfl 0.5 (the paper's) is at the stability limit once alpha is lowered
+    "default, cfl 0.25": ["time.cfl=0.25"],
+    "air alpha 0.1, cfl 0.25": ["physics.air_alpha=0.1", "time.cfl=0.25"],
+    "air alpha 0.05, cfl 0.25": ["physics.air_alpha=0.05", "time.cfl=0.25"],
 }
 
 
@@ -66,6 +70,8 @@ def main():
     parser.add_argument("--reuse", action="store_true",
                         help="read finished runs already in OUT instead of running them again")
     parser.add_argument("--table", default="", help="also write the table to this file")
+    parser.add_argument("--only", default="",
+                        help="run only the option sets whose label contains this text")
     args = parser.parse_args()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -76,6 +82,8 @@ def main():
              "P45: penetrations |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for label, sets in OPTION_SETS.items():
+        if args.only not in label:
+            continue
         tag = label.split(" (")[0].replace(" ", "_").replace("/", "")
         cells = [label]
         rc, s, d, err = run("cases/validation/air_drop.toml", dp + sets, out / f"{tag}_air_drop", args.threads, args.reuse)

@@ -293,9 +293,13 @@ class DamBreak(Case):
                  "H(T) within 10 % of Martin & Moyce for T ≤ 3. The column settles for 0.3 s "
                  "behind a gate that opens at t = 0 (`water.gate`, docs/method.md C19).")
     known_quick_failures = ("front", "column")
-    known = ("With the paper's α = 0.5 (ν = α h c / 8 ≈ 0.02–0.04 m²/s, a Reynolds number of order "
-             "20–50) the collapse is strongly viscous: the front lags Martin & Moyce and the column "
-             "falls away from the wall, which the boundary force holds 1–2 dp off.")
+    known = ("The front matches but the column stays too high: at dp 0.005, H/2a = 0.57 at T = 2.7 "
+             "against 0.33. It is not the boundary viscosity: with water slipping freely along the "
+             "walls (`physics.water_wall_viscosity = false`) the column error is 65.5 % against "
+             "72.7 %. Nor is it the bulk viscosity: with α = 0.1 (and cfl 0.25, which α = 0.1 needs "
+             "to stay stable) it is 83.6 %. The pressure field at T = 2.7 shows tension "
+             "(P < −1 kPa) just under the column's free surface and an over-pressured first row "
+             "of particles along the wall (docs/method.md C20).")
 
     def runs(self, quick):
         dp = 0.0125 if quick else 0.005

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 using namespace slamsph;
 
@@ -92,12 +93,14 @@ TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
 
 INSTANTIATE_TEST_SUITE_P(ViscosityModes, FreePatch, ::testing::Values(false, true));
 
-class FluidSolid : public ::testing::TestWithParam<bool> {};
+// (air_wall_viscosity, water_wall_viscosity)
+class FluidSolid : public ::testing::TestWithParam<std::pair<bool, bool>> {};
 
 TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   // Water, air, tank and plate close together, random velocities: the fluid's total momentum rate
   // from solids equals minus the sum of the reactions on the solid particles, with and without
-  // the boundary viscosity on air (physics.air_wall_viscosity, docs/method.md C18).
+  // the boundary viscosity on air or on water (physics.air_wall_viscosity and
+  // physics.water_wall_viscosity, docs/method.md C18 and C20).
   const Case c = plate_near_water();
   Scene<2> scene = build_scene(c);
   std::mt19937 rng(7);
@@ -107,7 +110,8 @@ TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   scene.bodies[0].velocity = {0.0, -1.0};
   SolverSettings<2> settings = solver_settings(c);
   settings.start_time = 0.0; // released: the plate moves
-  settings.air_wall_viscosity = GetParam();
+  settings.air_wall_viscosity = GetParam().first;
+  settings.water_wall_viscosity = GetParam().second;
   Solver<2> solver(std::move(scene), settings);
   solver.evaluate_rates();
   const auto& s = solver.scene();
@@ -124,11 +128,17 @@ TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   EXPECT_LT(norm(fluid_rate + reaction), 1e-10 * scale);
 }
 
-INSTANTIATE_TEST_SUITE_P(AirWallViscosity, FluidSolid, ::testing::Values(true, false));
+INSTANTIATE_TEST_SUITE_P(WallViscosity, FluidSolid,
+                         ::testing::Values(std::pair{true, true}, std::pair{false, true},
+                                           std::pair{true, false}));
 
-TEST(FluidSolid, AirSlipRemovesOnlyTheAirsBoundaryViscosity) {
-  // physics.air_wall_viscosity = false: air particles next to a moving plate lose the boundary
-  // viscosity (their acceleration changes), water particles keep theirs (unchanged to the bit).
+class PhaseSlip : public ::testing::TestWithParam<Phase> {};
+
+TEST_P(PhaseSlip, RemovesOnlyThatPhasesBoundaryViscosity) {
+  // physics.<phase>_wall_viscosity = false: that phase's particles next to a moving plate lose the
+  // boundary viscosity (their acceleration changes), the other phase keeps its own (unchanged to
+  // the bit).
+  const Phase slipping = GetParam();
   const Case c = plate_near_water();
   std::vector<std::vector<Vec2>> accelerations;
   std::vector<Phase> phases;
@@ -137,7 +147,8 @@ TEST(FluidSolid, AirSlipRemovesOnlyTheAirsBoundaryViscosity) {
     scene.bodies[0].velocity = {0.3, -1.0};
     SolverSettings<2> settings = solver_settings(c);
     settings.start_time = 0.0;
-    settings.air_wall_viscosity = wall_viscosity;
+    (slipping == Phase::air ? settings.air_wall_viscosity : settings.water_wall_viscosity) =
+        wall_viscosity;
     Solver<2> solver(std::move(scene), settings);
     solver.evaluate_rates();
     std::vector<Vec2> by_id(solver.scene().fluid.size());
@@ -148,12 +159,14 @@ TEST(FluidSolid, AirSlipRemovesOnlyTheAirsBoundaryViscosity) {
     }
     accelerations.push_back(by_id);
   }
-  std::size_t air_changed = 0;
+  std::size_t slipping_changed = 0;
   for (std::size_t i = 0; i < phases.size(); ++i) {
-    if (phases[i] == Phase::water)
-      EXPECT_EQ(norm(accelerations[0][i] - accelerations[1][i]), 0.0) << "water particle " << i;
+    if (phases[i] != slipping)
+      EXPECT_EQ(norm(accelerations[0][i] - accelerations[1][i]), 0.0) << "particle " << i;
     else if (norm(accelerations[0][i] - accelerations[1][i]) > 0.0)
-      ++air_changed;
+      ++slipping_changed;
   }
-  EXPECT_GT(air_changed, 10u);
+  EXPECT_GT(slipping_changed, 10u);
 }
+
+INSTANTIATE_TEST_SUITE_P(WallViscosity, PhaseSlip, ::testing::Values(Phase::air, Phase::water));

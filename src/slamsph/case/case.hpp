@@ -70,6 +70,7 @@ struct Case {
   double epsilon = 0.08;                 // interface-term coefficient
   std::string viscosity = "all";         // all | approaching
   bool air_wall_viscosity = true;        // boundary viscosity on air particles (false: free slip)
+  bool water_wall_viscosity = true;      // boundary viscosity on water particles (false: free slip)
   double boundary_coefficient = 0.02;    // B_ak = coefficient c_a^2 / (m_a + m_k)
   double r_min_over_h = 1e-3;            // guard on the 1/r of the boundary force
   double wall_core_radius = 0.0;         // hard core r_c of the wall force [delta_b]; 0: none

@@ -120,6 +120,10 @@ const std::vector<KeySpec>& schema_table() {
        "solids (the boundary force still holds it off), water keeps its boundary viscosity "
        "(docs/method.md C18).",
        nullptr},
+      {"physics.water_wall_viscosity", &Case::water_wall_viscosity, "-",
+       "Boundary viscosity (method.md §1.7) on water particles; false: water slips freely along "
+       "solids (the boundary force still holds it off) (docs/method.md C20).",
+       nullptr},
       {"physics.boundary_coefficient", &Case::boundary_coefficient, "-",
        "Boundary-force strength: B_ak = coefficient c_a^2 / (m_a + m_k) (paper eq. 9).", nullptr},
       {"physics.r_min_over_h", &Case::r_min_over_h, "-",

@@ -16,6 +16,7 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.epsilon = c.epsilon;
   s.viscosity_approaching_only = c.viscosity == "approaching";
   s.air_wall_viscosity = c.air_wall_viscosity;
+  s.water_wall_viscosity = c.water_wall_viscosity;
   s.boundary = {c.boundary_coefficient, c.smoothing_length(), c.r_min_over_h * c.smoothing_length(),
                 c.wall_core_radius * c.boundary_spacing(), c.wall_core_coefficient};
   s.gravity = {0.0, -c.gravity};

@@ -27,7 +27,8 @@ struct SolverSettings {
   double alpha = 0.5;
   double epsilon = 0.08;
   bool viscosity_approaching_only = false;
-  bool air_wall_viscosity = true; // boundary viscosity on air particles (false: free slip)
+  bool air_wall_viscosity = true;   // boundary viscosity on air particles (false: free slip)
+  bool water_wall_viscosity = true; // boundary viscosity on water particles (false: free slip)
   BoundaryTermConstants boundary{};
   Vec<Dim> gravity{};
   double cfl = 0.5;
@@ -102,10 +103,12 @@ private:
   void compute_body_accelerations();
   void kick_and_drift(double dt);
   double switched_alpha(std::size_t a, double dt) const;
-  // 1, or 0 for air with physics.air_wall_viscosity = false: the factor on nu in the boundary
-  // viscosity, the same on the fluid side and on the reaction
+  // 1, or 0 for a phase whose physics.<phase>_wall_viscosity is false: the factor on nu in the
+  // boundary viscosity, the same on the fluid side and on the reaction
   double wall_viscosity_factor(int phase) const {
-    return phase == static_cast<int>(Phase::air) && !settings_.air_wall_viscosity ? 0.0 : 1.0;
+    const bool on = phase == static_cast<int>(Phase::air) ? settings_.air_wall_viscosity
+                                                          : settings_.water_wall_viscosity;
+    return on ? 1.0 : 0.0;
   }
   void check_state() const;
   [[noreturn]] void fail_particle(std::size_t a, const std::string& what) const;
