@@ -35,6 +35,8 @@ OPTION_SETS = {
     "default, cfl 0.25": ["time.cfl=0.25"],
     "air alpha 0.1, cfl 0.25": ["physics.air_alpha=0.1", "time.cfl=0.25"],
     "air alpha 0.05, cfl 0.25": ["physics.air_alpha=0.05", "time.cfl=0.25"],
+    # c_W twice the default 10 x free-fall speed (c_A = c_f c_W follows): the water 4x stiffer
+    "c_W 28 m/s": ["physics.water_sound_speed=28"],
 }
 
 

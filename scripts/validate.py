@@ -205,7 +205,10 @@ class AirDrop(Case):
                  "below 1 % of the weight, from 0.1 s after release until the plate is 2B above the floor.")
     known_quick_failures = ("max |V/(−g t) − 1|", "mean drag")
     known = ("The air's artificial viscosity (ν_A = α h c_A / 8, about 10⁴ × real air) gives the "
-             "plate a drag of several % of its weight (method.md §5.3; issue: air-phase fidelity).")
+             "plate a drag of several % of its weight (method.md §5.3; issue: air-phase fidelity). "
+             "Lowering it helps only in part: at dp 0.01, α_A = 0.1 and 0.05 (stable only with "
+             "cfl 0.25, docs/method.md C21) give 1.87 % and 1.65 % against 3.38 %, and leave "
+             "spurious air speeds of 0.2 m/s in still air (docs/validation/air_options.md).")
 
     def runs(self, quick):
         sets = ["resolution.dp=0.02"] if quick else ["resolution.dp=0.005"]
