@@ -79,6 +79,8 @@ class Case:
     # (it must then be re-examined and this list updated).
     known_quick_failures = ()
     known = ""
+    # what the full-resolution runs and the experiments behind them showed (full page)
+    finding = ""
     full_only = False
 
     def runs(self, quick):  # -> {label: (case file, [overrides])}
@@ -209,6 +211,7 @@ class AirDrop(Case):
              "Lowering it helps only in part: at dp 0.01, α_A = 0.1 and 0.05 (stable only with "
              "cfl 0.25, docs/method.md C21) give 1.87 % and 1.65 % against 3.38 %, and leave "
              "spurious air speeds of 0.2 m/s in still air (docs/validation/air_options.md).")
+    finding = known
 
     def runs(self, quick):
         sets = ["resolution.dp=0.02"] if quick else ["resolution.dp=0.005"]
@@ -303,6 +306,7 @@ class DamBreak(Case):
              "to stay stable) it is 83.6 %. The pressure field at T = 2.7 shows tension "
              "(P < −1 kPa) just under the column's free surface and an over-pressured first row "
              "of particles along the wall (docs/method.md C20).")
+    finding = known
 
     def runs(self, quick):
         dp = 0.0125 if quick else 0.005
@@ -612,6 +616,8 @@ def main():
         if quick and case.known:
             lines += [f"Documented failures of the quick set: {', '.join(case.known_quick_failures)}. "
                       + case.known, ""]
+        if not quick and case.finding:
+            lines += ["What was found: " + case.finding, ""]
         for label, o in runs.items():
             lines.append(f"- run{(' ' + label) if label else ''}: `slamsph run {o[4]} "
                          + " ".join(f"--set {s}" for s in o[5]) + f"` — exit {o[0]}, {o[2]:.0f} s wall")
