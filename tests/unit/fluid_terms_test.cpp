@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+
 using namespace slamsph;
 
 TEST(FluidTerms, InterfaceTermVanishesForLikePhases) {
@@ -44,6 +47,25 @@ TEST(FluidTerms, UnlikePhaseViscosityIsHarmonicDynamicViscosity) {
   const double mu_w = nu_w * rho_w, mu_a = nu_a * rho_air;
   EXPECT_NEAR(unlike_phase_viscosity_ratio(nu_w, nu_a, rho_w, rho_air),
               2 * mu_w * mu_a / (mu_w + mu_a) / (rho_w * rho_air), 1e-12);
+}
+
+TEST(FluidTerms, ViscosityFractionsAreTheRatiosOfEqsSevenAndEight) {
+  // The pair loop's one-division forms: numerator / denominator is [nu/rho]_ab, and Pi_ab from the
+  // fraction equals Pi_ab from the ratio, to a few roundings.
+  const double nu_w = 4.3e-3, nu_a = 0.062, rho_w = 1000.0, rho_air = 1.29, r = 0.004;
+  const double v_dot_x = -0.002, eight_over_h = 8.0 / 0.00495;
+  for (const auto& [nu_1, nu_2, rho_1, rho_2] : {std::array{nu_w, nu_w * 1.1, rho_w, rho_w * 1.002},
+                                                 std::array{nu_w, nu_a, rho_w, rho_air}}) {
+    const ViscosityRatio like = like_phase_viscosity_fraction(nu_1, nu_2, rho_1, rho_2);
+    const ViscosityRatio unlike = unlike_phase_viscosity_fraction(nu_1, nu_2, rho_1, rho_2);
+    const double like_ratio = like_phase_viscosity_ratio(nu_1, nu_2, rho_1, rho_2);
+    const double unlike_ratio = unlike_phase_viscosity_ratio(nu_1, nu_2, rho_1, rho_2);
+    EXPECT_NEAR(like.numerator / like.denominator, like_ratio, 1e-15 * like_ratio);
+    EXPECT_NEAR(unlike.numerator / unlike.denominator, unlike_ratio, 1e-15 * unlike_ratio);
+    const double pi_ratio = viscosity_term(unlike_ratio, v_dot_x, r, eight_over_h);
+    EXPECT_NEAR(viscosity_term(unlike, v_dot_x, r, eight_over_h), pi_ratio,
+                1e-15 * std::abs(pi_ratio));
+  }
 }
 
 TEST(BoundaryTerms, MassRatioFactorsOfSpecTable) {

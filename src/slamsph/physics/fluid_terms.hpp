@@ -44,6 +44,8 @@ inline double unlike_phase_viscosity_ratio(double nu_a, double nu_b, double dens
   return 2.0 * nu_a * nu_b / (nu_a * density_a + nu_b * density_b);
 }
 
+// The ratios above are the equations as the paper writes them; the pair loop uses the fractions
+// below, which the unit tests check against them.
 // [nu/rho]_ab of eqs. 7-8 as numerator / denominator, so that a SIMD pair loop that evaluates
 // both forms and selects one divides once: like phases (nu_a + nu_b) / (rho_a + rho_b), unlike
 // phases 2 nu_a nu_b / (nu_a rho_a + nu_b rho_b).

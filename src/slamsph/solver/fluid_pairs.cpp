@@ -105,7 +105,7 @@ sum_fluid_pairs_of(const FluidPairFields<Dim>& fields, const FluidPairConstants&
 #pragma omp simd
       for (int lane = 0; lane < pair_lanes; ++lane)
         add_pair(lane, group + static_cast<std::size_t>(lane),
-                 (lane >= lane_first) & (lane < lane_end) ? 1.0 : 0.0);
+                 ((lane >= lane_first) & (lane < lane_end)) ? 1.0 : 0.0);
     } else { // fewer fluid particles than lanes: one lane per remaining candidate
       const int remaining = static_cast<int>(end - first);
       for (int lane = 0; lane < remaining; ++lane)
