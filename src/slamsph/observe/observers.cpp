@@ -1,8 +1,11 @@
 #include "slamsph/observe/observers.hpp"
 
+#include "slamsph/neighbors/cell_grid.hpp"
 #include "slamsph/physics/kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <set>
@@ -131,34 +134,35 @@ FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity) {
 
 namespace {
 
-// Fluid particles binned in square cells of a given edge, for searches within that distance.
+// The fluid particles sorted into cells of edge >= radius (the solver's CellGrid over their
+// bounding box), for searches within that distance.
 class ParticleBins {
 public:
-  explicit ParticleBins(double edge) : edge_(edge) {}
-  void add(const std::vector<Vec2>& positions, std::size_t a) {
-    cells_[cell_of(positions[a])].push_back(a);
+  ParticleBins(const Scene<2>& scene, double radius) : positions_(scene.fluid.position) {
+    Vec2 lower{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}};
+    Vec2 upper = -lower;
+    for (const Vec2& x : positions_)
+      for (int d = 0; d < 2; ++d)
+        lower[d] = std::min(lower[d], x[d]), upper[d] = std::max(upper[d], x[d]);
+    if (positions_.empty()) lower = upper = {};
+    grid_ = CellGrid<2>(lower, upper + Vec2{{radius, radius}}, radius);
+    grid_.sort(positions_, order_);
   }
-  // visit(b) for every binned particle b with |x_b - x| <= radius (radius <= edge)
+  // visit(b) for every fluid particle b with |x_b - x| <= radius (radius <= the cell edge)
   template <class Visit>
-  void for_each_within(const std::vector<Vec2>& positions, const Vec2& x, double radius,
-                       Visit&& visit) const {
-    const auto [cx, cy] = cell_of(x);
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy) {
-        const auto it = cells_.find({cx + dx, cy + dy});
-        if (it == cells_.end()) continue;
-        for (std::size_t b : it->second)
-          if (norm(positions[b] - x) <= radius) visit(b);
+  void for_each_within(const Vec2& x, double radius, Visit&& visit) const {
+    grid_.for_each_neighbour_range(x, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t k = begin; k < end; ++k) {
+        const std::size_t b = order_[k];
+        if (norm(positions_[b] - x) <= radius) visit(b);
       }
+    });
   }
 
 private:
-  std::pair<long, long> cell_of(const Vec2& x) const {
-    return {static_cast<long>(std::floor(x[0] / edge_)),
-            static_cast<long>(std::floor(x[1] / edge_))};
-  }
-  double edge_;
-  std::map<std::pair<long, long>, std::vector<std::size_t>> cells_;
+  const std::vector<Vec2>& positions_;
+  CellGrid<2> grid_;
+  std::vector<std::uint32_t> order_; // order_[k]: the particle in sorted place k
 };
 
 } // namespace
@@ -166,43 +170,43 @@ private:
 WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double wall_band) {
   // A particle belongs to the bulk if another water particle lies within bulk_distance.
   const auto& f = scene.fluid;
-  ParticleBins water_bins(bulk_distance);
+  const ParticleBins bins(scene, bulk_distance);
   double wall_x = std::numeric_limits<double>::infinity(); // the leftmost water particle
   for (std::size_t a = 0; a < f.size(); ++a)
-    if (f.phase[a] == Phase::water) {
-      water_bins.add(f.position, a);
-      wall_x = std::min(wall_x, f.position[a][0]);
-    }
-  WaterFront front{-1e300, 0.0};
+    if (f.phase[a] == Phase::water) wall_x = std::min(wall_x, f.position[a][0]);
+  double front_x = -1e300, column_height = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : front_x, column_height)
   for (std::size_t a = 0; a < f.size(); ++a) {
     if (f.phase[a] != Phase::water) continue;
     bool in_bulk = false;
-    water_bins.for_each_within(f.position, f.position[a], bulk_distance,
-                               [&](std::size_t b) { in_bulk = in_bulk || b != a; });
+    bins.for_each_within(f.position[a], bulk_distance, [&](std::size_t b) {
+      in_bulk = in_bulk || (b != a && f.phase[b] == Phase::water);
+    });
     if (!in_bulk) continue;
     const Vec2& x = f.position[a];
-    front.front_x = std::max(front.front_x, x[0]);
-    if (std::abs(x[0] - wall_x) <= wall_band)
-      front.column_height = std::max(front.column_height, x[1]);
+    front_x = std::max(front_x, x[0]);
+    if (std::abs(x[0] - wall_x) <= wall_band) column_height = std::max(column_height, x[1]);
   }
-  return front;
+  return {front_x, column_height};
 }
 
 PhaseMixing read_phase_mixing(const Scene<2>& scene, double radius) {
   const auto& f = scene.fluid;
-  ParticleBins bins(radius);
-  for (std::size_t a = 0; a < f.size(); ++a)
-    bins.add(f.position, a);
-  PhaseMixing mixing;
+  const ParticleBins bins(scene, radius);
+  std::size_t air_in_water = 0, water_in_air = 0; // integer sums: the same for any thread count
+#pragma omp parallel for schedule(static) reduction(+ : air_in_water, water_in_air)
   for (std::size_t a = 0; a < f.size(); ++a) {
     std::size_t same = 0, other = 0;
-    bins.for_each_within(f.position, f.position[a], radius, [&](std::size_t b) {
+    bins.for_each_within(f.position[a], radius, [&](std::size_t b) {
       if (b == a) return;
       (f.phase[b] == f.phase[a] ? same : other) += 1;
     });
     if (same > 0 || other < 3) continue;
-    (f.phase[a] == Phase::air ? mixing.air_in_water : mixing.water_in_air) += 1;
+    (f.phase[a] == Phase::air ? air_in_water : water_in_air) += 1;
   }
+  PhaseMixing mixing;
+  mixing.air_in_water = air_in_water;
+  mixing.water_in_air = water_in_air;
   return mixing;
 }
 
