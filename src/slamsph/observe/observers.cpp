@@ -204,10 +204,7 @@ PhaseMixing read_phase_mixing(const Scene<2>& scene, double radius) {
     if (same > 0 || other < 3) continue;
     (f.phase[a] == Phase::air ? air_in_water : water_in_air) += 1;
   }
-  PhaseMixing mixing;
-  mixing.air_in_water = air_in_water;
-  mixing.water_in_air = water_in_air;
-  return mixing;
+  return {air_in_water, water_in_air};
 }
 
 double interpolate_pressure(const Scene<2>& scene, double smoothing_length, const Vec2& point) {

@@ -202,17 +202,26 @@ void Solver<Dim>::compute_fluid_rates() {
   const double r_min = settings_.boundary.r_min;
   const double eight_over_h = 8.0 / h;
   std::array<double, phase_count> sound_speed{}, nu_per_alpha{}, wall_nu_per_alpha{}, mass{};
-  std::array<std::array<double, phase_count>, phase_count> interface_coefficients{};
   for (int p = 0; p < phase_count; ++p) {
     sound_speed[p] = scene_.phases[p].sound_speed;
     nu_per_alpha[p] = h * scene_.phases[p].sound_speed / 8.0; // nu_i = alpha_i h c_i / 8
     wall_nu_per_alpha[p] = wall_viscosity_factor(p) * nu_per_alpha[p];
     mass[p] = scene_.phases[p].particle_mass;
-    for (int q = 0; q < phase_count; ++q)
-      interface_coefficients[p][q] = interface_coefficient(
-          settings_.epsilon, scene_.phases[p].rest_density, scene_.phases[q].rest_density);
   }
   static_assert(phase_count == 2, "the pair sum selects between a particle's phase and the other");
+  std::array<FluidPairConstants, phase_count> pair_constants{}; // by the phase of particle a
+  for (int p = 0; p < phase_count; ++p) {
+    FluidPairConstants& k = pair_constants[static_cast<std::size_t>(p)];
+    k.own_mass = mass[p];
+    k.other_mass = mass[1 - p];
+    k.own_nu_per_alpha = nu_per_alpha[p];
+    k.other_nu_per_alpha = nu_per_alpha[1 - p];
+    k.unlike_interface_coefficient = interface_coefficient(
+        settings_.epsilon, scene_.phases[p].rest_density, scene_.phases[1 - p].rest_density);
+    k.r_min = r_min;
+    k.eight_over_smoothing_length = eight_over_h;
+    k.approaching_only = ApproachingOnly;
+  }
   FluidPairFields<Dim> fields;
   fields.position = f.position.data();
   fields.velocity = f.velocity_predicted.data();
@@ -238,15 +247,6 @@ void Solver<Dim>::compute_fluid_rates() {
     const int phase_a = static_cast<int>(f.phase[a]);
     const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
 
-    FluidPairConstants constants;
-    constants.own_mass = mass[phase_a];
-    constants.other_mass = mass[1 - phase_a];
-    constants.own_nu_per_alpha = nu_per_alpha[phase_a];
-    constants.other_nu_per_alpha = nu_per_alpha[1 - phase_a];
-    constants.unlike_interface_coefficient = interface_coefficients[phase_a][1 - phase_a];
-    constants.r_min = r_min;
-    constants.eight_over_smoothing_length = eight_over_h;
-    constants.approaching_only = ApproachingOnly;
     const FluidPairParticle<Dim> particle{x_a,
                                           v_a,
                                           rho_a,
@@ -260,7 +260,8 @@ void Solver<Dim>::compute_fluid_rates() {
       ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
     });
     const FluidPairSums<Dim> pair_sums =
-        sum_fluid_pairs(fields, constants, kernel, particle, ranges.data(), range_count);
+        sum_fluid_pairs(fields, pair_constants[static_cast<std::size_t>(phase_a)], kernel, particle,
+                        ranges.data(), range_count);
 
     Vec<Dim> solid_acceleration{};
     solid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
