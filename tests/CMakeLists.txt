@@ -7,6 +7,7 @@ add_executable(slamsph_unit_tests
   unit/fluid_terms_test.cpp
   unit/case_test.cpp
   unit/conservation_test.cpp
+  unit/background_pressure_test.cpp
   unit/bodies_test.cpp
   unit/viscosity_switch_test.cpp
   unit/diagnosis_test.cpp

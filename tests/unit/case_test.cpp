@@ -88,6 +88,12 @@ TEST(Case, OutOfRangeAndInconsistentValuesAreRefused) {
   EXPECT_NE(error_of(p45, {"resolution.dp=1e-4"}).find("refusing"), std::string::npos);
   EXPECT_NE(error_of(p45, {"physics.gravity=nan"}).find("finite"), std::string::npos);
   EXPECT_NE(error_of(p45, {"physics.viscosity=sometimes"}).find("one of"), std::string::npos);
+  // a background pressure would push a free surface outward (docs/method.md C22)
+  EXPECT_NE(error_of(p45, {"physics.background_pressure=1000", "air.enabled=false"})
+                .find("needs air.enabled"),
+            std::string::npos);
+  EXPECT_NE(error_of(p45, {"physics.background_pressure=-1"}).find("physics.background_pressure"),
+            std::string::npos);
 }
 
 TEST(Case, BadOverridesAreRefused) {

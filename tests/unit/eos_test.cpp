@@ -7,8 +7,8 @@
 using namespace slamsph;
 
 namespace {
-const PhaseConstants water{1000.0, 14.0, 7.0, 0.0, 0.0, 0.5};
-const PhaseConstants air{1.29, 200.4, 1.4, 0.0, 0.0, 0.5};
+const PhaseConstants water{1000.0, 14.0, 7.0, 0.0, 0.0, 0.5, 0.0};
+const PhaseConstants air{1.29, 200.4, 1.4, 0.0, 0.0, 0.5, 0.0};
 } // namespace
 
 TEST(Eos, ZeroGaugePressureAtRestDensity) {
@@ -45,6 +45,22 @@ TEST(Eos, InternalEnergyIsConsistentWithPressure) {
         (tait_internal_energy(phase, rho + d) - tait_internal_energy(phase, rho - d)) / (2 * d);
     const double expected = tait_pressure(phase, rho) / (rho * rho);
     EXPECT_NEAR(du, expected, 1e-5 * std::abs(expected));
+  }
+}
+
+TEST(Eos, InternalEnergyWithBackgroundIsConsistentWithTheMomentumPressure) {
+  // docs/method.md C22: the momentum equation uses P + P_bg, so du/drho = (P + P_bg)/rho^2
+  for (PhaseConstants phase : {water, air}) {
+    phase.background_pressure = 3.4e3;
+    EXPECT_NEAR(tait_internal_energy(phase, phase.rest_density), 0.0, 1e-12);
+    for (const double ratio : {0.98, 1.01}) {
+      const double rho = ratio * phase.rest_density, d = 1e-6 * rho;
+      const double du =
+          (tait_internal_energy(phase, rho + d) - tait_internal_energy(phase, rho - d)) / (2 * d);
+      const double expected =
+          (tait_pressure(phase, rho) + phase.background_pressure) / (rho * rho);
+      EXPECT_NEAR(du, expected, 1e-5 * std::abs(expected));
+    }
   }
 }
 

@@ -44,7 +44,8 @@ Cloud make_cloud(std::size_t n, unsigned seed) {
   return c;
 }
 
-FluidPairConstants constants_for(int phase, bool approaching_only) {
+FluidPairConstants constants_for(int phase, bool approaching_only,
+                                 double background_pressure = 0.0) {
   FluidPairConstants k;
   k.own_mass = particle_mass[phase];
   k.other_mass = particle_mass[1 - phase];
@@ -54,6 +55,7 @@ FluidPairConstants constants_for(int phase, bool approaching_only) {
   k.r_min = 0.1 * h;
   k.eight_over_smoothing_length = 8.0 / h;
   k.approaching_only = approaching_only;
+  k.background_pressure = background_pressure;
   return k;
 }
 
@@ -65,8 +67,9 @@ struct Reference {
 };
 
 // Paper eqs. 1 and 3 with eqs. 4-8, term by term, over the neighbours inside the support.
+// A background pressure P_bg (docs/method.md C22) is added to both pressures of every pair.
 Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<CandidateRange>& ranges,
-                        bool approaching_only) {
+                        bool approaching_only, double background_pressure) {
   const WendlandC2<2> kernel(h);
   const int phase_a = static_cast<int>(c.phase_index[a]);
   const double nu_a = c.alpha[a] * h * sound_speed[phase_a] / 8.0;
@@ -85,7 +88,9 @@ Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<Candida
           continuity_term(rho_a, particle_mass[phase_b] / rho_b, dot(v_ab, grad_w));
       sum.density_rate += continuity;
       sum.density_rate_scale += std::abs(continuity);
-      const double pressure = (c.pressure[a] + c.pressure[b]) / (rho_a * rho_b);
+      const double pressure_a = c.pressure[a] + background_pressure;
+      const double pressure_b = c.pressure[b] + background_pressure;
+      const double pressure = (pressure_a + pressure_b) / (rho_a * rho_b);
       double bracket = pressure;
       if (phase_a != phase_b) bracket += interface_term(interface, pressure);
       if (!approaching_only || dot(v_ab, x_ab) < 0.0) {
@@ -105,7 +110,7 @@ Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<Candida
 }
 
 void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges,
-                       bool approaching_only) {
+                       bool approaching_only, double background_pressure = 0.0) {
   FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
                             c.inverse_density.data(), c.pressure.data(), c.alpha.data(),
                             c.phase_index.data(),     c.position.size()};
@@ -117,9 +122,10 @@ void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges
         c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
         c.phase_index[a]};
     const FluidPairSums<2> sums =
-        sum_fluid_pairs(fields, constants_for(phase_a, approaching_only), kernel, particle,
-                        ranges.data(), static_cast<int>(ranges.size()));
-    const Reference expected = reference_sum(c, a, ranges, approaching_only);
+        sum_fluid_pairs(fields, constants_for(phase_a, approaching_only, background_pressure),
+                        kernel, particle, ranges.data(), static_cast<int>(ranges.size()));
+    const Reference expected =
+        reference_sum(c, a, ranges, approaching_only, background_pressure);
     // a few roundings per term, summed in another order: 1e-13 of the sum of |terms|
     EXPECT_NEAR(sums.density_rate, expected.density_rate, 1e-13 * expected.density_rate_scale)
         << "particle " << a;
@@ -140,6 +146,15 @@ TEST(FluidPairs, SumMatchesTermByTermSumOverRangesOfEveryLength) {
                                            {18, 26}, {26, 42}, {41, 61}};
   expect_sums_match(c, ranges, false);
   expect_sums_match(c, ranges, true);
+}
+
+TEST(FluidPairs, SumWithBackgroundPressureMatchesTermByTermSum) {
+  // P_bg of the order of the pressures in the cloud, so that a background added once instead of
+  // twice, or left out of the interface term, is far outside the tolerance
+  const Cloud c = make_cloud(61, 13);
+  const std::vector<CandidateRange> ranges{{0, 9}, {10, 29}, {29, 61}};
+  expect_sums_match(c, ranges, false, 2.0e3);
+  expect_sums_match(c, ranges, true, 2.0e3);
 }
 
 TEST(FluidPairs, SumMatchesWithFewerParticlesThanLanes) {

@@ -300,6 +300,11 @@ void resolve_and_validate(Case& c) {
   v.within("physics.r_min_over_h", c.r_min_over_h, 1e-9, 0.5);
   v.within("physics.wall_core_radius", c.wall_core_radius, 0.0, 3.0);
   v.within("physics.wall_core_coefficient", c.wall_core_coefficient, 0.0, 100.0);
+  v.within("physics.background_pressure", c.background_pressure, 0.0, 1e9);
+  if (c.background_pressure > 0.0 && !c.air_enabled)
+    v.fail("physics.background_pressure",
+           "needs air.enabled = true: without air the water has a free surface, which a "
+           "background pressure pushes outward");
   v.within("time.settle", c.settle_time, 0.0, 1e3);
   v.within("time.damping_time", c.damping_time, 0.0, 1e3);
   v.within("time.damping_rate", c.damping_rate, 0.0, 1e6);

@@ -135,6 +135,11 @@ const std::vector<KeySpec>& schema_table() {
        nullptr},
       {"physics.wall_core_coefficient", &Case::wall_core_coefficient, "-",
        "Strength of the hard core: D = coefficient c_a^2.", nullptr},
+      {"physics.background_pressure", &Case::background_pressure, "Pa",
+       "Background pressure P_bg added to the pressure of both phases in the momentum equation "
+       "(outputs stay gauge); every solid particle carries it as a fluid particle at P_bg would "
+       "(docs/method.md C22). Needs air in a closed tank (no free surface); 0: none (the paper).",
+       nullptr},
       {"time.settle", &Case::settle_time, "s",
        "Settling stage before release, plate held; times run from -settle to 0.", nullptr},
       {"time.damping_time", &Case::damping_time, "s",

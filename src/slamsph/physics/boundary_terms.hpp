@@ -14,6 +14,8 @@ struct BoundaryTermConstants {
   double r_min;                  // guard on 1/r
   double core_radius = 0.0;      // r_c of the hard core [m]; 0: no core
   double core_coefficient = 0.0; // D = core_coefficient c_a^2
+  double background_pressure = 0.0; // P_bg [Pa] (docs/method.md C22); 0: none
+  double carried_volume = 0.0;       // V_k of a solid particle in the background term [m^Dim]
 };
 
 // Boundary force (paper eq. 9): f_ak = m_k B_ak W_hat(r/h) x_ak / r^2, B_ak = 0.02 c_a^2/(m_a +
@@ -40,6 +42,51 @@ Vec<Dim> boundary_core_force(const BoundaryTermConstants& k, double sound_speed_
       ratio_squared * ratio_squared * ratio_squared * ratio_squared * ratio_squared * ratio_squared;
   const double strength = k.core_coefficient * sound_speed_a * sound_speed_a;
   return (strength * (ratio_12 - 1.0) / (r_safe * r_safe)) * x_ak;
+}
+
+// Background pressure carried by a solid (slamsph option, docs/method.md C22): the solid particle
+// k enters the pressure term (paper eq. 3) as a fluid particle of volume V_k at pressure P_bg:
+// f_ak = -V_k (P_bg + P_bg) / rho_a grad_a W_ak, a repulsion; the solid receives -m_a f_ak.
+template <int Dim>
+Vec<Dim> boundary_background_force(const BoundaryTermConstants& k, const WendlandC2<Dim>& kernel,
+                                   double density_a, const Vec<Dim>& x_ak, double r) {
+  return (-k.carried_volume * 2.0 * k.background_pressure / density_a *
+          kernel.gradient_factor(r)) *
+         x_ak;
+}
+
+// V_k of docs/method.md C22 for a flat wall of `layers` rows of solid particles spaced
+// `solid_spacing`, the innermost `wall_offset` outside the face, under fluid rows spaced
+// `fluid_spacing` whose first row lies fluid_spacing/2 inside the face (the lattice the scene
+// places), in 2D. A background pressure pushes the fluid rows next to the wall towards it, because
+// their kernels reach past the face: by sum_j sum_b V_b (grad_a W_ab . n) over the rows j within
+// 2h of the wall. V_k is chosen so that the wall's push sum_j sum_k V_k (grad_a W_ak . n) on the
+// same rows is as large: on that lattice the wall then carries P_bg per unit length, as the
+// integral of the continuum pressure term over the half-space gives.
+inline double wall_carried_volume(const WendlandC2<2>& kernel, double fluid_spacing,
+                                  double solid_spacing, double wall_offset, int layers) {
+  const double support = kernel.support_radius();
+  double fluid_push = 0.0, wall_push = 0.0; // both as sum grad_a W . n (n into the fluid)
+  for (int row = 0; (row + 0.5) * fluid_spacing < support + fluid_spacing; ++row) {
+    const double y_a = (row + 0.5) * fluid_spacing;
+    const int fluid_columns = static_cast<int>(support / fluid_spacing) + 1;
+    for (int other = 0; (other + 0.5) * fluid_spacing < y_a + support; ++other)
+      for (int column = -fluid_columns; column <= fluid_columns; ++column) {
+        const Vec<2> x_ab{{-column * fluid_spacing, y_a - (other + 0.5) * fluid_spacing}};
+        const double r = std::sqrt(dot(x_ab, x_ab));
+        if (r > 0.0 && r < support)
+          fluid_push += fluid_spacing * fluid_spacing * kernel.gradient_factor(r) * x_ab[1];
+      }
+    const int solid_columns = static_cast<int>(support / solid_spacing) + 1;
+    for (int layer = 0; layer < layers; ++layer)
+      for (int column = -solid_columns; column <= solid_columns; ++column) {
+        const Vec<2> x_ak{{column * solid_spacing, y_a + wall_offset + layer * solid_spacing}};
+        const double r = std::sqrt(dot(x_ak, x_ak));
+        if (r < support) wall_push += kernel.gradient_factor(r) * x_ak[1];
+      }
+  }
+  // fluid_push > 0 (the fluid lies above each row's deficit), wall_push < 0
+  return wall_push < 0.0 ? -fluid_push / wall_push : 0.0;
 }
 
 // Boundary viscosity (method.md §1.7, "eq. 8 times 2", nu_k := nu_a):

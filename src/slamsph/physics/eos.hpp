@@ -1,4 +1,6 @@
-// Tait equation of state per phase (method.md §1.3, paper eq. 5); no background pressure.
+// Tait equation of state per phase (method.md §1.3, paper eq. 5). The pressure it gives is the
+// gauge pressure; the optional background pressure P_bg (docs/method.md C22, none in the paper) is
+// added where the pressure drives the motion.
 #pragma once
 
 #include <cmath>
@@ -12,6 +14,7 @@ struct PhaseConstants {
   double kinematic_viscosity; // nu = alpha h c / 8 [m^2/s] (method.md §1.4, A6)
   double particle_mass;       // rho_0 dp^Dim [kg/m in 2D]
   double alpha;               // the phase's viscosity coefficient (the switch's maximum)
+  double background_pressure; // P_bg [Pa], the same in both phases (0: none, the paper)
 
   /// B = rho_0 c^2 / gamma [Pa]
   double stiffness() const {
@@ -44,13 +47,16 @@ inline double tait_density(const PhaseConstants& phase, double pressure) {
          std::pow(1.0 + pressure / phase.stiffness(), 1.0 / phase.polytropic_exponent);
 }
 
-// Specific internal energy relative to rho_0 (method.md §1.10):
+// Specific internal energy relative to rho_0 (method.md §1.10), du/dt = (P + P_bg)/rho^2 drho/dt:
 // u = B/rho_0 [ (rho/rho_0)^(gamma-1)/(gamma-1) + rho_0/rho - gamma/(gamma-1) ]
+//     + P_bg (1/rho_0 - 1/rho)
 inline double tait_internal_energy(const PhaseConstants& phase, double density) {
   const double g = phase.polytropic_exponent;
   const double ratio = density / phase.rest_density;
-  return phase.stiffness() / phase.rest_density *
-         (std::pow(ratio, g - 1.0) / (g - 1.0) + 1.0 / ratio - g / (g - 1.0));
+  const double tait = phase.stiffness() / phase.rest_density *
+                      (std::pow(ratio, g - 1.0) / (g - 1.0) + 1.0 / ratio - g / (g - 1.0));
+  if (phase.background_pressure == 0.0) return tait;
+  return tait + phase.background_pressure * (1.0 / phase.rest_density - 1.0 / density);
 }
 
 } // namespace slamsph

@@ -36,7 +36,9 @@ sum_fluid_pairs_of(const FluidPairFields<Dim>& fields, const FluidPairConstants&
   const Vec<Dim> v_a = particle.velocity;
   const double rho_a = particle.density;
   const double inverse_rho_a = particle.inverse_density;
-  const double p_a = particle.pressure;
+  // The background pressure P_bg of a and of every b, added here once (docs/method.md C22; 0 in
+  // the paper): the pressure and interface terms see (P_a + P_bg) + (P_b + P_bg)
+  const double p_a = particle.pressure + 2.0 * constants.background_pressure;
   const double nu_a = particle.nu;
   const double phase_a = particle.phase_index;
   // local copies: a select between two loads from memory would keep a branch in the loop
