@@ -37,6 +37,14 @@ OPTION_SETS = {
     "air alpha 0.05, cfl 0.25": ["physics.air_alpha=0.05", "time.cfl=0.25"],
     # c_W twice the default 10 x free-fall speed (c_A = c_f c_W follows): the water 4x stiffer
     "c_W 28 m/s": ["physics.water_sound_speed=28"],
+    # a background pressure in both phases, carried by the walls (docs/method.md C22): 0.05 and
+    # 0.1 B_A (B_A = rho_A c_A^2 / gamma_A = 37 kPa at c_W = 14, spec A4), with the air placed
+    # where the water is (1.35 dp from the walls' inner layer) or at the default 2.2 dp
+    "background 1.85 kPa, air clearance 1.35 dp": ["physics.background_pressure=1850",
+                                                   "air.clearance=1.35"],
+    "background 1.85 kPa": ["physics.background_pressure=1850"],
+    "background 3.7 kPa, air clearance 1.35 dp": ["physics.background_pressure=3700",
+                                                  "air.clearance=1.35"],
 }
 
 

@@ -58,9 +58,9 @@ std::pair<Solver<2>, Solver<2>> without_and_with(const Case& c) {
   Scene<2> background_scene = scene;
   for (auto& phase : background_scene.phases)
     phase.background_pressure = background;
-  std::pair<Solver<2>, Solver<2>> solvers{Solver<2>(std::move(scene), settings),
-                                          Solver<2>(std::move(background_scene),
-                                                    background_settings)};
+  std::pair<Solver<2>, Solver<2>> solvers{
+      Solver<2>(std::move(scene), settings),
+      Solver<2>(std::move(background_scene), background_settings)};
   solvers.first.evaluate_rates();
   solvers.second.evaluate_rates();
   return solvers;
@@ -117,9 +117,8 @@ TEST(BackgroundPressure, TheWallCarriesItAndTheBulkFeelsNothing) {
   for (std::size_t a = 0; a < s0.fluid.size(); ++a) {
     const Vec<2> x = s0.fluid.position[a];
     ASSERT_EQ(x, s1.fluid.position[a]);
-    const double from_faces =
-        std::min({x[0] - face_left, face_right - x[0], x[1] - face_bottom,
-                  s0.tank.inner_layer_upper[1] - offset - x[1]});
+    const double from_faces = std::min({x[0] - face_left, face_right - x[0], x[1] - face_bottom,
+                                        s0.tank.inner_layer_upper[1] - offset - x[1]});
     if (from_faces < 2.0 * h + c.dp) continue;
     ++inside;
     EXPECT_LT(norm(s1.fluid.acceleration[a] - s0.fluid.acceleration[a]), 1e-10 * scale)

@@ -57,8 +57,7 @@ TEST(Eos, InternalEnergyWithBackgroundIsConsistentWithTheMomentumPressure) {
       const double rho = ratio * phase.rest_density, d = 1e-6 * rho;
       const double du =
           (tait_internal_energy(phase, rho + d) - tait_internal_energy(phase, rho - d)) / (2 * d);
-      const double expected =
-          (tait_pressure(phase, rho) + phase.background_pressure) / (rho * rho);
+      const double expected = (tait_pressure(phase, rho) + phase.background_pressure) / (rho * rho);
       EXPECT_NEAR(du, expected, 1e-5 * std::abs(expected));
     }
   }

@@ -124,8 +124,7 @@ void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges
     const FluidPairSums<2> sums =
         sum_fluid_pairs(fields, constants_for(phase_a, approaching_only, background_pressure),
                         kernel, particle, ranges.data(), static_cast<int>(ranges.size()));
-    const Reference expected =
-        reference_sum(c, a, ranges, approaching_only, background_pressure);
+    const Reference expected = reference_sum(c, a, ranges, approaching_only, background_pressure);
     // a few roundings per term, summed in another order: 1e-13 of the sum of |terms|
     EXPECT_NEAR(sums.density_rate, expected.density_rate, 1e-13 * expected.density_rate_scale)
         << "particle " << a;

@@ -75,7 +75,7 @@ struct Case {
   double r_min_over_h = 1e-3;            // guard on the 1/r of the boundary force
   double wall_core_radius = 0.0;         // hard core r_c of the wall force [delta_b]; 0: none
   double wall_core_coefficient = 0.02;   // D = coefficient c_a^2 of the hard core
-  double background_pressure = 0.0;      // P_bg added to both phases' pressure, carried by walls [Pa]
+  double background_pressure = 0.0; // P_bg added to both phases' pressure, carried by walls [Pa]
 
   // [time]
   double settle_time = 0.2;          // plate held, fluid relaxes; t runs from -settle_time to 0

@@ -22,8 +22,9 @@ std::array<PhaseConstants, phase_count> phase_constants(const Case& c) {
   const double h = c.smoothing_length();
   const double volume = std::pow(c.dp, Dim);
   auto make = [&](double rho0, double sound_speed, double gamma, double alpha) {
-    return PhaseConstants{rho0,          sound_speed, gamma, alpha * h * sound_speed / 8.0,
-                          rho0 * volume, alpha,       c.background_pressure};
+    return PhaseConstants{
+        rho0,  sound_speed,          gamma, alpha * h * sound_speed / 8.0, rho0 * volume,
+        alpha, c.background_pressure};
   };
   std::array<PhaseConstants, phase_count> phases{};
   phases[static_cast<int>(Phase::water)] =

@@ -37,7 +37,7 @@ struct FluidPairConstants {
   double unlike_interface_coefficient = 0.0; // eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)|
   double r_min = 0.0;                        // floor of r in the viscosity term
   double eight_over_smoothing_length = 0.0;
-  bool approaching_only = false; // viscosity only for v_ab . x_ab < 0
+  bool approaching_only = false;    // viscosity only for v_ab . x_ab < 0
   double background_pressure = 0.0; // P_bg, added to both pressures of a pair (method.md C22)
 };
 

@@ -342,8 +342,7 @@ void Solver<Dim>::compute_solid_reactions() {
             boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
         acceleration_a += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
         if (background)
-          acceleration_a +=
-              boundary_background_force(boundary, kernel, f.density_mid[a], x_ak, r);
+          acceleration_a += boundary_background_force(boundary, kernel, f.density_mid[a], x_ak, r);
         const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
           acceleration_a +=
