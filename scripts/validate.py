@@ -34,10 +34,13 @@ SLAMSPH = pathlib.Path(os.environ.get("SLAMSPH", ROOT / "build" / "slamsph"))
 G = 9.81
 RHO_W, RHO_A = 1000.0, 1.29
 
-# Martin & Moyce (1952), n^2 = 2 (method.md §3 case 3)
+# Martin & Moyce (1952), n^2 = 2 (method.md §3 case 3). The front against T = t sqrt(2g/a).
 MM_FRONT = [(0.41, 1.11), (0.84, 1.22), (1.19, 1.44), (1.43, 1.67), (1.63, 1.89), (1.83, 2.11),
             (1.98, 2.33), (2.20, 2.56), (2.32, 2.78), (2.51, 3.00), (2.65, 3.22), (2.83, 3.44),
             (2.98, 3.67), (3.11, 3.89), (3.33, 4.11)]
+# The column height H/(2a) against tau = t sqrt(g/a), not T (docs/method.md C23): on the T axis
+# the top of the column would fall faster than free fall (0.94 at T = 0.56, where free fall from
+# rest gives 1 - T^2/8 = 0.961 at the least).
 MM_HEIGHT = [(0.56, 0.94), (0.77, 0.89), (0.93, 0.83), (1.08, 0.78), (1.28, 0.72), (1.46, 0.67),
              (1.66, 0.61), (1.84, 0.56), (2.00, 0.50), (2.21, 0.44), (2.45, 0.39), (2.70, 0.33),
              (3.06, 0.28)]
@@ -56,6 +59,8 @@ def read_run(folder):
 
 
 def interpolate(ts, vs, t):
+    if t > ts[-1]:  # a reference point after the run's end: the run is too short for the metric
+        raise ValueError(f"t = {t:g} lies after the last sample ({ts[-1]:g})")
     for i in range(1, len(ts)):
         if ts[i] >= t:
             w = (t - ts[i - 1]) / (ts[i] - ts[i - 1]) if ts[i] > ts[i - 1] else 0.0
@@ -294,24 +299,27 @@ class SqueezeFloor(Case):
 class DamBreak(Case):
     name = "dam_break"
     title = "Dam break, water only"
-    reference = ("Martin & Moyce (1952) front Z = x/a and column height H/(2a) against "
-                 "T = t√(2g/a), and Koshizuka & Oka (1996) (method.md §3 case 3). Pass: Z(T) and "
-                 "H(T) within 10 % of Martin & Moyce for T ≤ 3. The column settles for 0.3 s "
-                 "behind a gate that opens at t = 0 (`water.gate`, docs/method.md C19).")
+    reference = ("Martin & Moyce (1952) front Z = x/a against T = t√(2g/a), with Koshizuka & Oka "
+                 "(1996), and column height H/(2a) against τ = t√(g/a) (method.md §3 case 3; the "
+                 "spec gives the heights against T, but on that axis the column's top would fall "
+                 "faster than free fall: docs/method.md C23). Pass: Z within 10 % of Martin & Moyce "
+                 "for T ≤ 3, H within 10 % for τ ≤ 3. The column settles for 0.3 s behind a gate "
+                 "that opens at t = 0 (`water.gate`, docs/method.md C19).")
     known_quick_failures = ("front", "column")
-    known = ("The front matches but the column stays too high: at dp 0.005, H/2a = 0.57 at T = 2.7 "
-             "against 0.33. It is not the boundary viscosity: with water slipping freely along the "
-             "walls (`physics.water_wall_viscosity = false`) the column error is 65.5 % against "
-             "72.7 %. Nor is it the bulk viscosity: with α = 0.1 (and cfl 0.25, which α = 0.1 needs "
-             "to stay stable) it is 83.6 %. The pressure field at T = 2.7 shows tension "
-             "(P < −1 kPa) just under the column's free surface and an over-pressured first row "
-             "of particles along the wall (docs/method.md C20).")
+    known = ("The column falls as measured until τ ≈ 2 (within 5 % for τ ≤ 1.84 at dp 0.005), then "
+             "drains too slowly: H/2a is 0.425 against 0.33 at τ = 2.7. Free slip of the water "
+             "along the walls (`physics.water_wall_viscosity = false`, docs/method.md C20) halves "
+             "the late error (20 % at τ = 2.7); a lower bulk viscosity (α = 0.1, cfl 0.25) does "
+             "not (25 %), and neither does clipping the water's tension to zero (tried, not "
+             "kept). The late error falls with dp: 23.6 % at τ = 2.7 at dp 0.0025 (not run by "
+             "this script). The front is within 10 % throughout.")
     finding = known
 
     def runs(self, quick):
         dp = 0.0125 if quick else 0.005
+        # to t = 0.5 s: T = 4.4 for the front, tau = 3.1 for the height
         return {"": ("cases/dam_break.toml", [f"resolution.dp={dp}", "output.water_front=true",
-                                              "output.interval=0.002", "time.end=0.36"])}
+                                              "output.interval=0.002", "time.end=0.5"])}
 
     def evaluate(self, results, quick, plot_path):
         data, summary = results[""]
@@ -319,21 +327,24 @@ class DamBreak(Case):
         scale = math.sqrt(2 * G / a)
         released = [i for i, ti in enumerate(data["t"]) if ti >= 0.0]  # after the gate opens
         T = [data["t"][i] * scale for i in released]
+        tau = [data["t"][i] * math.sqrt(G / a) for i in released]
         x0 = data["water_front"][released[0]]
         Z = [1.0 + (data["water_front"][i] - x0) / a for i in released]
         H = [(data["water_column"][i] + 0.5 * dp) / (2 * a) for i in released]
         ez = max(abs(interpolate(T, Z, tm) / zm - 1) for tm, zm in MM_FRONT if tm <= 3)
-        eh = max(abs(interpolate(T, H, tm) / hm - 1) for tm, hm in MM_HEIGHT if tm <= 3)
+        eh = max(abs(interpolate(tau, H, tm) / hm - 1) for tm, hm in MM_HEIGHT if tm <= 3)
         metrics = [Metric("front: max |Z/Z_MM − 1|, T ≤ 3", ez, "≤ 10 %", ez <= 0.10),
-                   Metric("column: max |H/H_MM − 1|, T ≤ 3", eh, "≤ 10 %", eh <= 0.10)]
+                   Metric("column: max |H/H_MM − 1|, τ ≤ 3", eh, "≤ 10 %", eh <= 0.10)]
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
         a1.plot(T, Z, lw=1, label="slamsph")
         a1.plot(*zip(*MM_FRONT), "ks", ms=4, label="Martin & Moyce")
         a1.plot(*zip(*KO_FRONT), "r^", ms=4, label="Koshizuka & Oka")
         a1.set_xlabel("T = t √(2g/a)"), a1.set_ylabel("Z = front / a"), a1.set_xlim(0, 3.5), a1.legend()
-        a2.plot(T, H, lw=1, label="slamsph")
+        a2.plot(tau, H, lw=1, label="slamsph")
         a2.plot(*zip(*MM_HEIGHT), "ks", ms=4, label="Martin & Moyce")
-        a2.set_xlabel("T"), a2.set_ylabel("H / 2a"), a2.set_xlim(0, 3.5), a2.legend()
+        a2.plot([x / 20 for x in range(41)], [max(0.0, 1 - (x / 20) ** 2 / 4) for x in range(41)],
+                "k:", lw=0.8, label="free fall from rest")
+        a2.set_xlabel("τ = t √(g/a)"), a2.set_ylabel("H / 2a"), a2.set_xlim(0, 3.5), a2.legend()
         return metrics, fig
 
 
