@@ -5,6 +5,7 @@ air and the P45 impact for each option set and writes a table of option set x ch
   /usr/bin/python3 scripts/air_options.py [--dp 0.01] [--threads 1] [--out build/air-options]
                                           [--reuse] [--table docs/validation/air_options.md]
                                           [--only TEXT]
+  /usr/bin/python3 scripts/air_options.py --trend 0.02,0.01,0.005 [--threads N] [--reuse]
 
 Writes OUT/table.md (markdown) and prints it; --reuse reads the runs already finished in OUT (so a
 new option set runs only its own cases), --table also writes the table where validate.py puts it
@@ -16,6 +17,7 @@ peak centre pressure, max air speed, penetrations).
 import argparse
 import csv
 import json
+import math
 import os
 import pathlib
 import subprocess
@@ -72,6 +74,63 @@ def run(case, sets, out, threads, reuse):
     return rc, summary, data, [summary.get("failure", "no summary")]
 
 
+def air_drop_drag(d):
+    """Mean drag / weight of the plate in air alone, from 0.1 s after release until it is 2B
+    (0.9 m) above the floor (check 1; as scripts/validate.py)."""
+    window = [i for i, t in enumerate(d["t"]) if t >= 0.1 and d["plate_gap"][i] >= 0.9]
+    return sum(d["plate_specific_force"][i] for i in window) / len(window) / G
+
+
+def still_air_figures(d):
+    """Worst mean air gauge pressure and the largest water and air speeds after settling
+    (check 3)."""
+    after = [i for i, t in enumerate(d["t"]) if t >= 0.0]
+    worst = max((d["mean_air_pressure"][i] for i in after), key=abs)
+    return (worst, max(d["max_water_speed"][i] for i in after),
+            max(d["max_air_speed"][i] for i in after))
+
+
+def trend(args):
+    """The default option set at several resolutions: checks 1-3 (issue check 5). The squeeze
+    film against the model of docs/method.md §3, as scripts/validate.py evaluates it."""
+    from validate import squeeze_model, RHO_A
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    peak_model, gap_model, _, _ = squeeze_model(62.5, 0.45, RHO_A, 0.1)
+    edge_model = math.sqrt(3 * (62.5 / 0.45) * G / (2 * RHO_A))
+    lines = [f"Default option set against dp (`scripts/air_options.py --trend {args.trend}`).", "",
+             "| dp | air drop: drag / weight | still water + air: worst mean air gauge P | "
+             "spurious water / air speed | squeeze film: peak speed / model − 1 | "
+             "edge air speed / u* − 1 | gap at the peak (model "
+             f"{gap_model * 1e3:.1f} mm) |", "| --- | --- | --- | --- | --- | --- | --- |"]
+    for dp in [float(x) for x in args.trend.split(",")]:
+        sets = [f"resolution.dp={dp}"]
+        cells = [f"{dp:g} m"]
+        rc, s, d, err = run("cases/validation/air_drop.toml", sets, out / f"air_drop_{dp:g}",
+                            args.threads, args.reuse)
+        cells.append(f"{100 * air_drop_drag(d):.2f} %" if rc == 0 else f"failed: {err[0][:90]}")
+        rc, s, d, err = run("cases/validation/hydrostatic_air.toml", sets, out / f"still_{dp:g}",
+                            args.threads, args.reuse)
+        if rc == 0:
+            worst, water, air = still_air_figures(d)
+            cells += [f"{worst:.1f} Pa", f"{water:.3f} / {air:.3f} m/s"]
+        else:
+            cells += [f"failed: {err[0][:90]}", ""]
+        rc, s, d, err = run("cases/validation/squeeze_floor.toml", sets,
+                            out / f"squeeze_{dp:g}", args.threads, args.reuse)
+        td = s.get("touchdown")
+        if td:  # a run stopped after the speed peak still has it
+            stopped = "" if rc == 0 else " (run stopped after it)"
+            cells += [f"{td['speed'] / peak_model - 1:+.3f}{stopped}",
+                      f"{td['max_air_speed'] / edge_model - 1:+.3f}", f"{td['gap'] * 1e3:.1f} mm"]
+        else:
+            cells += [f"failed: {err[0][:90]}", "", ""]
+        lines.append("| " + " | ".join(cells) + " |")
+        print(lines[-1], flush=True)
+    (out / "trend.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--dp", type=float, default=0.01)
@@ -82,7 +141,14 @@ def main():
     parser.add_argument("--table", default="", help="also write the table to this file")
     parser.add_argument("--only", default="",
                         help="run only the option sets whose label contains this text")
+    parser.add_argument("--trend", default="",
+                        help="instead: the default option set at these resolutions, e.g. "
+                             "0.02,0.01,0.005 (runs in build/air-trend unless --out is given)")
     args = parser.parse_args()
+    if args.trend:
+        if args.out == parser.get_default("out"):
+            args.out = str(ROOT / "build" / "air-trend")
+        return trend(args)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     dp = [f"resolution.dp={args.dp}"]
@@ -98,18 +164,13 @@ def main():
         cells = [label]
         rc, s, d, err = run("cases/validation/air_drop.toml", dp + sets, out / f"{tag}_air_drop", args.threads, args.reuse)
         if rc == 0:
-            window = [i for i, t in enumerate(d["t"]) if t >= 0.1 and d["plate_gap"][i] >= 0.9]
-            drag = sum(d["plate_specific_force"][i] for i in window) / len(window) / G
-            cells.append(f"{100 * drag:.2f} %")
+            cells.append(f"{100 * air_drop_drag(d):.2f} %")
         else:
             cells.append(f"failed: {err[0][:90]}")
         rc, s, d, err = run("cases/validation/hydrostatic_air.toml", dp + sets, out / f"{tag}_still", args.threads, args.reuse)
         if rc == 0:
-            after = [i for i, t in enumerate(d["t"]) if t >= 0.0]
-            worst = max((d["mean_air_pressure"][i] for i in after), key=abs)
-            cells.append(f"{worst:.1f} Pa")
-            cells.append(f"{max(d['max_water_speed'][i] for i in after):.3f} / "
-                         f"{max(d['max_air_speed'][i] for i in after):.3f} m/s")
+            worst, water, air = still_air_figures(d)
+            cells += [f"{worst:.1f} Pa", f"{water:.3f} / {air:.3f} m/s"]
         else:
             cells += [f"failed: {err[0][:90]}", ""]
         rc, s, d, err = run("cases/plate_drop.toml", dp + sets + ["output.snapshot_interval=0.05"],
