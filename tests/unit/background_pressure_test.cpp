@@ -70,13 +70,9 @@ std::pair<Solver<2>, Solver<2>> without_and_with(const Case& c) {
 
 TEST(BackgroundPressure, TheWallCarriesItAndTheBulkFeelsNothing) {
   const Case c = closed_air_box();
-  ASSERT_GT(solver_settings([&] {
-              Case with = c;
-              with.background_pressure = background;
-              return with;
-            }())
-                .boundary.carried_volume,
-            0.0);
+  Case with = c;
+  with.background_pressure = background;
+  ASSERT_GT(solver_settings(with).boundary.carried_volume, 0.0);
   const auto [plain, with_background] = without_and_with(c);
   const auto& s0 = plain.scene();
   const auto& s1 = with_background.scene();
@@ -132,9 +128,7 @@ TEST(BackgroundPressure, WallTermIsEqualAndOpposite) {
   // minus the solids' reactions, with the background term on.
   Case c = closed_air_box();
   c.background_pressure = background;
-  Scene<2> scene = air_lattice_scene(c);
-  for (auto& phase : scene.phases)
-    phase.background_pressure = background;
+  Scene<2> scene = air_lattice_scene(c); // its phases carry c's background pressure
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);
   for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
@@ -142,18 +136,11 @@ TEST(BackgroundPressure, WallTermIsEqualAndOpposite) {
     scene.fluid.position[a] += 0.2 * c.dp * Vec<2>{{jitter(rng), jitter(rng)}};
   }
   const SolverSettings<2> settings = solver_settings(c);
+  ASSERT_EQ(scene.phases[0].background_pressure, background);
+  ASSERT_GT(settings.boundary.carried_volume, 0.0);
   Solver<2> solver(std::move(scene), settings);
   solver.evaluate_rates();
-  const auto& s = solver.scene();
-  Vec2 fluid_rate{}, reaction{};
-  double scale = 0.0;
-  for (std::size_t a = 0; a < s.fluid.size(); ++a) {
-    const double m = s.phase_of(s.fluid.phase[a]).particle_mass;
-    fluid_rate += m * s.fluid.acceleration[a];
-    scale += m * norm(s.fluid.acceleration[a]);
-  }
-  for (std::size_t k = 0; k < s.solids.size(); ++k)
-    reaction += s.solids.force[k];
-  EXPECT_GT(scale, 1.0);
-  EXPECT_LT(norm(fluid_rate + reaction), 1e-10 * scale);
+  const test::ReactionBalance balance = test::reaction_balance(solver.scene(), settings.gravity);
+  EXPECT_GT(balance.scale, 1.0);
+  EXPECT_LT(norm(balance.residual), 1e-10 * balance.scale);
 }

@@ -114,18 +114,9 @@ TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   settings.water_wall_viscosity = GetParam().second;
   Solver<2> solver(std::move(scene), settings);
   solver.evaluate_rates();
-  const auto& s = solver.scene();
-  Vec2 fluid_rate{}, reaction{};
-  double scale = 0.0;
-  for (std::size_t a = 0; a < s.fluid.size(); ++a) {
-    const double m = s.phase_of(s.fluid.phase[a]).particle_mass;
-    fluid_rate += m * (s.fluid.acceleration[a] - settings.gravity);
-    scale += m * norm(s.fluid.acceleration[a] - settings.gravity);
-  }
-  for (std::size_t k = 0; k < s.solids.size(); ++k)
-    reaction += s.solids.force[k];
-  EXPECT_GT(scale, 1.0);
-  EXPECT_LT(norm(fluid_rate + reaction), 1e-10 * scale);
+  const test::ReactionBalance balance = test::reaction_balance(solver.scene(), settings.gravity);
+  EXPECT_GT(balance.scale, 1.0);
+  EXPECT_LT(norm(balance.residual), 1e-10 * balance.scale);
 }
 
 INSTANTIATE_TEST_SUITE_P(WallViscosity, FluidSolid,
