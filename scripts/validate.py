@@ -371,7 +371,8 @@ class DamBreakAir(Case):
                "comes within 5 cm of the right wall at t = 1.08 s without air and 1.30 s with it, "
                "where Martin & Moyce's front reaches Z = 2.68 at T ≈ 2.3 (t ≈ 0.57 s). The water's "
                "artificial viscosity (ν_W = α h c_W / 8 = 0.064 m²/s: √(gH) H / ν ≈ 23 "
-               "for the collapse) and, with air, ν_A ≈ 0.9 m²/s hold it back. So by t = 1.5 s the "
+               "for the collapse) and, with air, ν_A ≈ 0.9 m²/s are the likely brakes (not tested "
+               "separately). So by t = 1.5 s the "
                "wave has not run up the right wall and plunged: there is no trapped cavity to "
                "follow, and the survival check cannot be made at this resolution. A finer run "
                "(dp 0.01: 4× the particles, about 8× the 28 min) was not made.")
