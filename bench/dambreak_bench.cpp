@@ -4,6 +4,7 @@
 // fixed number of steps, 5 repetitions. One JSON line per repetition; the medians at the end.
 // No assertions: figures only.
 //   bench_dambreak [--only dambreak|p45] [--repeats N] [--scale S]   (S scales the step counts)
+//   bench_dambreak --sizes [--repeats N]   the dam break at ~10 k, 49 k, 195 k, 1 M and 2 M
 #include "slamsph/case/case.hpp"
 #include "slamsph/solver/solver.hpp"
 
@@ -109,15 +110,25 @@ int main(int argc, char** argv) {
   int repeats = 5;
   double scale = 1.0;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+    if (!std::strcmp(argv[i], "--sizes")) {
+      // The dam break from ~10 k to ~2 M water particles (the "flat from 10 k to 2 M"),
+      // each for about 6e7 particle-steps (~10 s at 6 M/s).
+      cases.clear();
+      for (const double dp : {0.0141, 0.0064, 0.0032, 0.0014, 0.001}) {
+        const double water_particles = 2.0 / (dp * dp); // the 1 m x 2 m column
+        const int steps = std::max(20, static_cast<int>(std::lround(6e7 / water_particles)));
+        cases.push_back({"dambreak", source + "/cases/dam_break.toml",
+                         with(dam_break, "resolution.dp=" + std::to_string(dp)), steps});
+      }
+    } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
       only = argv[++i];
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
       repeats = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--scale") && i + 1 < argc)
       scale = std::stod(argv[++i]);
     else {
-      std::fprintf(stderr,
-                   "usage: bench_dambreak [--only dambreak|p45] [--repeats N] [--scale S]\n");
+      std::fprintf(stderr, "usage: bench_dambreak [--sizes] [--only dambreak|p45] [--repeats N] "
+                           "[--scale S]\n");
       return 2;
     }
   }
