@@ -48,19 +48,16 @@ Scene<2> air_lattice_scene(const Case& c) {
   return scene;
 }
 
-// The rates of the scene with the background pressure off and on.
+// The rates of the scene with the background pressure off and on (it is the phases' P_bg; the
+// settings, with the solids' carried volume, are the same).
 std::pair<Solver<2>, Solver<2>> without_and_with(const Case& c) {
-  SolverSettings<2> settings = solver_settings(c);
-  Case with = c;
-  with.background_pressure = background;
-  SolverSettings<2> background_settings = solver_settings(with);
+  const SolverSettings<2> settings = solver_settings(c);
   Scene<2> scene = air_lattice_scene(c);
   Scene<2> background_scene = scene;
   for (auto& phase : background_scene.phases)
     phase.background_pressure = background;
-  std::pair<Solver<2>, Solver<2>> solvers{
-      Solver<2>(std::move(scene), settings),
-      Solver<2>(std::move(background_scene), background_settings)};
+  std::pair<Solver<2>, Solver<2>> solvers{Solver<2>(std::move(scene), settings),
+                                          Solver<2>(std::move(background_scene), settings)};
   solvers.first.evaluate_rates();
   solvers.second.evaluate_rates();
   return solvers;
@@ -70,9 +67,7 @@ std::pair<Solver<2>, Solver<2>> without_and_with(const Case& c) {
 
 TEST(BackgroundPressure, TheWallCarriesItAndTheBulkFeelsNothing) {
   const Case c = closed_air_box();
-  Case with = c;
-  with.background_pressure = background;
-  ASSERT_GT(solver_settings(with).boundary.carried_volume, 0.0);
+  ASSERT_GT(solver_settings(c).boundary.carried_volume, 0.0);
   const auto [plain, with_background] = without_and_with(c);
   const auto& s0 = plain.scene();
   const auto& s1 = with_background.scene();

@@ -9,13 +9,12 @@
 namespace slamsph {
 
 struct BoundaryTermConstants {
-  double coefficient;               // 0.02 in B_ak = 0.02 c_a^2 / (m_a + m_k)
-  double smoothing_length;          // h (the same for fluid and boundary, paper)
-  double r_min;                     // guard on 1/r
-  double core_radius = 0.0;         // r_c of the hard core [m]; 0: no core
-  double core_coefficient = 0.0;    // D = core_coefficient c_a^2
-  double background_pressure = 0.0; // P_bg [Pa] (docs/method.md C22); 0: none
-  double carried_volume = 0.0;      // V_k of a solid particle in the background term [m^Dim]
+  double coefficient;            // 0.02 in B_ak = 0.02 c_a^2 / (m_a + m_k)
+  double smoothing_length;       // h (the same for fluid and boundary, paper)
+  double r_min;                  // guard on 1/r
+  double core_radius = 0.0;      // r_c of the hard core [m]; 0: no core
+  double core_coefficient = 0.0; // D = core_coefficient c_a^2
+  double carried_volume = 0.0;   // V_k of a solid particle in the background term (C22)
 };
 
 // Boundary force (paper eq. 9): f_ak = m_k B_ak W_hat(r/h) x_ak / r^2, B_ak = 0.02 c_a^2/(m_a +
@@ -49,8 +48,9 @@ Vec<Dim> boundary_core_force(const BoundaryTermConstants& k, double sound_speed_
 // f_ak = -V_k (P_bg + P_bg) / rho_a grad_a W_ak, a repulsion; the solid receives -m_a f_ak.
 template <int Dim>
 Vec<Dim> boundary_background_force(const BoundaryTermConstants& k, const WendlandC2<Dim>& kernel,
-                                   double density_a, const Vec<Dim>& x_ak, double r) {
-  return (-k.carried_volume * 2.0 * k.background_pressure / density_a * kernel.gradient_factor(r)) *
+                                   double background_pressure, double density_a,
+                                   const Vec<Dim>& x_ak, double r) {
+  return (-k.carried_volume * 2.0 * background_pressure / density_a * kernel.gradient_factor(r)) *
          x_ak;
 }
 

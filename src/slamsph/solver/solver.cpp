@@ -19,12 +19,10 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.water_wall_viscosity = c.water_wall_viscosity;
   s.boundary = {c.boundary_coefficient, c.smoothing_length(), c.r_min_over_h * c.smoothing_length(),
                 c.wall_core_radius * c.boundary_spacing(), c.wall_core_coefficient};
-  if (c.background_pressure > 0.0) { // docs/method.md C22
-    s.boundary.background_pressure = c.background_pressure;
-    s.boundary.carried_volume =
-        wall_carried_volume(WendlandC2<2>(c.smoothing_length()), c.dp, c.boundary_spacing(),
-                            c.wall_layer_offset * c.dp, c.tank_layers);
-  }
+  // V_k of the background term (docs/method.md C22); P_bg itself is the phases' (PhaseConstants)
+  s.boundary.carried_volume =
+      wall_carried_volume(WendlandC2<2>(c.smoothing_length()), c.dp, c.boundary_spacing(),
+                          c.wall_layer_offset * c.dp, c.tank_layers);
   s.gravity = {0.0, -c.gravity};
   s.cfl = c.cfl;
   s.acceleration_factor = c.acceleration_factor;
@@ -227,7 +225,7 @@ void Solver<Dim>::compute_fluid_rates() {
     k.r_min = r_min;
     k.eight_over_smoothing_length = eight_over_h;
     k.approaching_only = ApproachingOnly;
-    k.background_pressure = settings_.boundary.background_pressure;
+    k.background_pressure = scene_.phases[p].background_pressure;
   }
   FluidPairFields<Dim> fields;
   fields.position = f.position.data();
@@ -241,7 +239,7 @@ void Solver<Dim>::compute_fluid_rates() {
   solid_acceleration_.resize(n);
   const auto& kernel = kernel_;
   const auto& boundary = settings_.boundary;
-  const bool background = boundary.background_pressure > 0.0;
+  const bool background = has_background_pressure();
   const Vec<Dim> gravity = settings_.gravity;
   const double closest_squared = settings_.min_solid_distance * settings_.min_solid_distance;
   std::size_t first_too_close = n; // lowest index, so the report does not depend on threads
@@ -284,7 +282,8 @@ void Solver<Dim>::compute_fluid_rates() {
             boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
         solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
         if (background)
-          solid_acceleration += boundary_background_force(boundary, kernel, rho_a, x_ak, r);
+          solid_acceleration += boundary_background_force(
+              boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
         const Vec<Dim> v_ak = v_a - s.velocity[k];
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
           solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
@@ -324,7 +323,7 @@ void Solver<Dim>::compute_solid_reactions() {
   }
   const auto& kernel = kernel_;
   const auto& boundary = settings_.boundary;
-  const bool background = boundary.background_pressure > 0.0;
+  const bool background = has_background_pressure();
 
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
@@ -342,7 +341,9 @@ void Solver<Dim>::compute_solid_reactions() {
             boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
         acceleration_a += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
         if (background)
-          acceleration_a += boundary_background_force(boundary, kernel, f.density_mid[a], x_ak, r);
+          acceleration_a += boundary_background_force(boundary, kernel,
+                                                      scene_.phases[phase_a].background_pressure,
+                                                      f.density_mid[a], x_ak, r);
         const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
         if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
           acceleration_a +=

@@ -110,6 +110,12 @@ private:
                                                           : settings_.water_wall_viscosity;
     return on ? 1.0 : 0.0;
   }
+  // a background pressure (docs/method.md C22) in either phase: the solids' term is evaluated
+  bool has_background_pressure() const {
+    for (const auto& phase : scene_.phases)
+      if (phase.background_pressure != 0.0) return true;
+    return false;
+  }
   void check_state() const;
   [[noreturn]] void fail_particle(std::size_t a, const std::string& what) const;
 
