@@ -184,44 +184,72 @@ double distance_to_solids(const Scene<2>& scene, const Vec2& x) {
   return distance;
 }
 
+/// Heights of the water lattice's rows, compressed as their hydrostatic density says (C24).
+/// Row j (from the bottom, of `rows`) carries the mass rho_0 dp per unit column width, so the
+/// pressure at its centre is P_j = rho_0 g dp (rows - j - 1/2) and it fills the height
+/// dp rho_0 / rho(P_j): each particle's volume m / rho is the area it occupies. The last entry
+/// is the water surface, the sum of the rows' heights.
+std::vector<double> compressed_row_heights(const PhaseConstants& water, double gravity, double dp,
+                                           int rows) {
+  std::vector<double> heights(static_cast<std::size_t>(rows) + 1);
+  double bottom = 0.0;
+  for (int j = 0; j < rows; ++j) {
+    const double pressure = water.rest_density * gravity * dp * (rows - j - 0.5);
+    const double row_height = dp * water.rest_density / tait_density(water, pressure);
+    heights[static_cast<std::size_t>(j)] = bottom + 0.5 * row_height;
+    bottom += row_height;
+  }
+  heights[static_cast<std::size_t>(rows)] = bottom;
+  return heights;
+}
+
 } // namespace
 
 Scene<2> build_scene(const Case& c) {
   Scene<2> scene;
   scene.phases = phase_constants<2>(c);
   const double dp = c.dp;
+  const PhaseConstants& water = scene.phases[static_cast<int>(Phase::water)];
+  const PhaseConstants& air = scene.phases[static_cast<int>(Phase::air)];
   const int water_rows = c.water_enabled ? static_cast<int>(std::lround(c.water_depth / dp)) : 0;
-  const double water_surface = water_rows * dp; // the level the lattice represents
-  // Still water is the level the particles represent (rows x dp), so that drop height, gaps and
-  // hydrostatic density all refer to the same surface.
+  const std::vector<double> water_row_y = compressed_row_heights(water, c.gravity, dp, water_rows);
+  const double water_surface = water_row_y.back();
+  // Still water is the level the particles fill, so that drop height and gaps refer to it.
   scene.still_water_level = water_surface;
   build_tank(c, scene);
   if (c.plate_enabled) build_plate(c, scene);
 
   const int tank_columns = static_cast<int>(std::floor(c.tank_width / dp + 1e-9));
-  const int tank_rows = static_cast<int>(std::floor(c.tank_height() / dp + 1e-9));
+  const double tank_height = c.tank_height();
   const int water_columns =
       c.water_enabled ? static_cast<int>(std::floor(c.water_width / dp + 1e-9)) : 0;
   // Lattice centred in the tank: the remainder W - N dp is split between the two side walls and
   // the lattice is mirror-symmetric about the plate's centre column at x = 0.
   const double x0 = -0.5 * tank_columns * dp;
-  const PhaseConstants& water = scene.phases[static_cast<int>(Phase::water)];
-  const PhaseConstants& air = scene.phases[static_cast<int>(Phase::air)];
   const double clearance = c.air_clearance * dp - 1e-9;
   if (c.water_gate) build_gate(c, scene, x0 + water_columns * dp);
 
-  for (int j = 0; j < tank_rows; ++j)
-    for (int i = 0; i < tank_columns; ++i) {
-      const Vec2 x{x0 + (i + 0.5) * dp, (j + 0.5) * dp};
-      if (i < water_columns && j < water_rows) {
+  auto add_air = [&](const Vec2& x) {
+    if (c.air_enabled && distance_to_solids(scene, x) >= clearance)
+      scene.fluid.add(x, Phase::air, air.rest_density);
+  };
+  for (int i = 0; i < tank_columns; ++i) {
+    const double column_x = x0 + (i + 0.5) * dp;
+    const bool water_column = i < water_columns;
+    if (water_column)
+      for (int j = 0; j < water_rows; ++j) {
+        const Vec2 x{column_x, water_row_y[static_cast<std::size_t>(j)]};
         if (distance_to_solids(scene, x) <= 0.0) continue;
-        // Hydrostatic density from P = rho_0 g (H - y) through the inverse Tait law.
-        const double pressure = water.rest_density * c.gravity * (water_surface - x[1]);
+        // Hydrostatic density from P = rho_0 g (mass above the row's centre) through the
+        // inverse Tait law; the row heights above are spaced to match it.
+        const double pressure = water.rest_density * c.gravity * dp * (water_rows - j - 0.5);
         scene.fluid.add(x, Phase::water, tait_density(water, pressure));
-      } else if (c.air_enabled && distance_to_solids(scene, x) >= clearance) {
-        scene.fluid.add(x, Phase::air, air.rest_density);
       }
-    }
+    // Air fills the rest of the column on the uncompressed lattice, from the water's surface.
+    const double air_base = water_column ? water_surface : 0.0;
+    for (int k = 0; air_base + (k + 1) * dp <= tank_height + 1e-9; ++k)
+      add_air({column_x, air_base + (k + 0.5) * dp});
+  }
   return scene;
 }
 
