@@ -427,9 +427,11 @@ def report(args, out, log):
     add("## CONV: P45 with air against resolution\n")
     missing = [dp for dp in ("0.0033", "0.0025") if dp not in args.conv]
     if missing:
+        estimates = {"0.0033": "about 24 min", "0.0025": "about 55 min"}  # docs/performance.md
         add(f"dp = {' and '.join(missing)} m of the spec's CONV set were not run: at the measured "
-            "4.5 M fluid particle-steps/s (docs/performance.md) P45 with air takes about 24 min at "
-            "dp = 0.0033 and about 55 min at dp = 0.0025 on 2 cores, beyond this session. "
+            "4.5 M fluid particle-steps/s (docs/performance.md) P45 with air takes "
+            + " and ".join(f"{estimates[dp]} at dp = {dp}" for dp in missing)
+            + " on 2 cores, beyond this session. "
             "`scripts/study.py --parts conv --conv 0.01,0.005,0.0033,0.0025` adds them.\n")
     conv = out / "conv" / "sweep.csv"
     rows = list(csv.DictReader(open(conv))) if conv.exists() else []

@@ -118,6 +118,15 @@ class Hydrostatic(Case):
                  "particle within 0.2 Δb of a boundary particle; bottom force within 2 % of the "
                  "weight (the spec's independent implementation: 0.85 %).")
 
+    finding = ("Until docs/method.md C24 the column started as a uniform lattice with hydrostatic "
+               "density: its particles' volumes m/ρ were up to 2.7 % smaller than the areas they "
+               "filled, the continuity density kept that mismatch for the whole run, and the pressure "
+               "gradient came out 4–9 % steeper than ρg (at y = 0.1 m +4.8 % against ρ₀g(0.6 − y), "
+               "+5.3 % against the exact solution; the spec's §5.5 reports the same). With the rows "
+               "compressed as their density says, every probe is within 1.1 % of the exact solution. "
+               "What remains is nearly a uniform offset: the column sinks 0.38 dp onto its wall "
+               "stand-off while settling, an error of first order in dp (the convergence case).")
+
     def runs(self, quick):
         sets = ["resolution.dp=0.01"] if quick else ["resolution.dp=0.0033"]
         return {"": ("cases/validation/hydrostatic.toml", sets)}
@@ -173,6 +182,15 @@ class HydrostaticAir(Case):
              "air-phase fidelity).")
     name = "hydrostatic_air"
     title = "Hydrostatic tank, water with air above"
+    finding = ("Both failures sit next to the side walls. In the last frame (t = 0.5 s) the water's "
+               "column tops more than 4 lattice columns from the walls spread over 0.31 dp; the "
+               "third and fourth columns from each wall stand 0.7 and 1.0 dp above the median. The "
+               "columns at the wall lean: near the surface, where less pressure holds them against "
+               "the wall, they stand further off it. The fastest water particle of each frame after "
+               "release is in the column at the right wall, 6–7 cm below the surface (0.029 m/s), "
+               "while 99 % of the water moves slower than 0.015 m/s. No air particle lies below the "
+               "surface within 3 dp of a wall. (Frames of the run read back in Python; not computed "
+               "by this script.)")
     reference = ("Exact: the still-water pressure of the compressed Tait water (as for the "
                  "water-only tank) in the water, zero air gauge pressure, fluid at rest "
                  "(method.md §3 case 1). Tolerances: water pressure within 3 % at y = 0.1–0.5 m, "
@@ -386,18 +404,27 @@ class DamBreakAir(Case):
              "drags the front (issue: air phase), and the water's own viscosity slows both runs "
              "against Martin & Moyce. From T ≈ 2.6 the front's tip, still short of the right wall, "
              "rolls over single air particles at the floor.")
-    finding = ("At dp = 0.02 (a column 60 particles wide and 30 high) both runs are slow: the front "
-               "comes within 5 cm of the right wall at t = 1.08 s without air and 1.30 s with it, "
-               "where Martin & Moyce's front reaches Z = 2.68 at T ≈ 2.3 (t ≈ 0.57 s). The water's "
-               "artificial viscosity (ν_W = α h c_W / 8 = 0.064 m²/s: √(gH) H / ν ≈ 23 "
-               "for the collapse) and, with air, ν_A ≈ 0.9 m²/s are the likely brakes (not tested "
-               "separately). So by t = 1.5 s the "
-               "wave has not run up the right wall and plunged: there is no trapped cavity to "
-               "follow, and the survival check cannot be made at this resolution. A finer run "
-               "(dp 0.01: 4× the particles, about 8× the 28 min) was not made.")
+    finding = ("At dp = 0.01 (a column 120 particles wide and 60 high) the air no longer slows the "
+               "front by more than 5 % (it did by 7 % at dp 0.02), but both fronts are slow against "
+               "Martin & Moyce, and the lag grows with the distance run: without air Z = 1.57 / 1.86 / "
+               "2.04 at T = 1.43 / 1.98 / 2.32 against 1.67 / 2.33 / 2.78. Viscosity is the brake. "
+               "Water-only runs to t = 1 s (`slamsph run cases/validation/dam_break_air.toml --set "
+               "air.enabled=false --set time.end=1.0`, then each option) give at T = 2.32: Z = 2.32 "
+               "with free slip along the walls (`physics.water_wall_viscosity = false`, C20), 2.43 "
+               "with α = 0.1 (`physics.alpha = 0.1`, `time.cfl = 0.25`, C21), 2.51 with both (−10 % "
+               "against M&M), and 2.16 at dp 0.005 with the defaults. The tongue that runs 2 m along "
+               "the floor is thinner than the boundary layer of the doubled wall viscosity "
+               "(√(2νt) ≈ 0.18 m at ν = α h c_W / 8 = 0.032 m²/s, t = 0.5 s); the water-only dam "
+               "break above passes because its front runs 0.75 m. The front reaches the right wall "
+               "at t ≈ 1.0 s (C&L: t√(g/H) ≈ 2.5, t = 0.62 s); by t = 1.5 s the water has run "
+               "0.5 m up the wall without plunging, so there is no trapped cavity and its survival "
+               "cannot be checked at this resolution. From T ≈ 1 up to 5 single air particles are "
+               "caught in the water at the front's tip. Martin & Moyce's column was twice as high as "
+               "wide, this one is half as high: the spec's comparison, kept as it is; the run "
+               "without air is the check that isolates the air.")
 
     def dp(self, quick):
-        return 0.03 if quick else 0.02
+        return 0.03 if quick else 0.01
 
     def runs(self, quick):
         sets = [f"resolution.dp={self.dp(quick)}", "output.snapshot_interval=0.1"]
