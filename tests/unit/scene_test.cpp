@@ -77,3 +77,31 @@ TEST(WaterColumn, SurfaceIsTheExactSurfaceOfCompressedWater) {
     EXPECT_GT(depth - scene.still_water_level, 0.008);
   }
 }
+
+// Air fills the tank above the compressed water without a void: in every water column the first
+// air particle is one lattice spacing above the top water particle (the top row is compressed by
+// only 0.05 %), where a lattice cut at rows * dp would leave 8.3 mm of empty space.
+TEST(WaterColumn, AirStartsAtTheCompressedSurface) {
+  const double dp = 0.02;
+  Case c = still_water_case(dp);
+  c.air_enabled = true;
+  const Scene<2> scene = build_scene(c);
+  std::size_t columns_checked = 0;
+  for (int column = 10; column < 40; ++column) {
+    const double column_x = -0.5 + (column + 0.5) * dp; // the lattice's columns (tank 1 m wide)
+    double top_water = -1e300, lowest_air = 1e300;
+    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+      const Vec2& x = scene.fluid.position[a];
+      if (std::abs(x[0] - column_x) > 0.25 * dp) continue;
+      if (scene.fluid.phase[a] == Phase::water)
+        top_water = std::max(top_water, x[1]);
+      else
+        lowest_air = std::min(lowest_air, x[1]);
+    }
+    if (top_water < -1e299 || lowest_air > 1e299) continue;
+    EXPECT_NEAR(lowest_air - top_water, dp, 1e-3 * dp) << "column at x = " << column_x;
+    EXPECT_NEAR(lowest_air, scene.still_water_level + 0.5 * dp, 1e-9);
+    ++columns_checked;
+  }
+  EXPECT_GT(columns_checked, 20u);
+}
