@@ -184,23 +184,30 @@ double distance_to_solids(const Scene<2>& scene, const Vec2& x) {
   return distance;
 }
 
-/// Heights of the water lattice's rows, compressed as their hydrostatic density says (C24).
+/// The water lattice's rows, compressed as their hydrostatic density says (C24).
+struct WaterRows {
+  std::vector<double> centre;  // y of each row's particles
+  std::vector<double> density; // rho_j
+  double surface = 0.0;        // the sum of the rows' heights
+};
+
 /// Row j (from the bottom, of `rows`) carries the mass rho_0 dp per unit column width, so the
-/// pressure at its centre is P_j = rho_0 g dp (rows - j - 1/2) and it fills the height
-/// dp rho_0 / rho(P_j): each particle's volume m / rho is the area it occupies. The last entry
-/// is the water surface, the sum of the rows' heights.
-std::vector<double> compressed_row_heights(const PhaseConstants& water, double gravity, double dp,
-                                           int rows) {
-  std::vector<double> heights(static_cast<std::size_t>(rows) + 1);
+/// pressure at its centre is P_j = rho_0 g dp (rows - j - 1/2), the weight of the water above,
+/// and it fills the height dp rho_0 / rho(P_j): each particle's volume m / rho is the area it
+/// occupies.
+WaterRows compressed_water_rows(const PhaseConstants& water, double gravity, double dp, int rows) {
+  WaterRows column;
   double bottom = 0.0;
   for (int j = 0; j < rows; ++j) {
     const double pressure = water.rest_density * gravity * dp * (rows - j - 0.5);
-    const double row_height = dp * water.rest_density / tait_density(water, pressure);
-    heights[static_cast<std::size_t>(j)] = bottom + 0.5 * row_height;
+    const double density = tait_density(water, pressure);
+    const double row_height = dp * water.rest_density / density;
+    column.centre.push_back(bottom + 0.5 * row_height);
+    column.density.push_back(density);
     bottom += row_height;
   }
-  heights[static_cast<std::size_t>(rows)] = bottom;
-  return heights;
+  column.surface = bottom;
+  return column;
 }
 
 } // namespace
@@ -212,8 +219,8 @@ Scene<2> build_scene(const Case& c) {
   const PhaseConstants& water = scene.phases[static_cast<int>(Phase::water)];
   const PhaseConstants& air = scene.phases[static_cast<int>(Phase::air)];
   const int water_rows = c.water_enabled ? static_cast<int>(std::lround(c.water_depth / dp)) : 0;
-  const std::vector<double> water_row_y = compressed_row_heights(water, c.gravity, dp, water_rows);
-  const double water_surface = water_row_y.back();
+  const WaterRows water_row = compressed_water_rows(water, c.gravity, dp, water_rows);
+  const double water_surface = water_row.surface;
   // Still water is the level the particles fill, so that drop height and gaps refer to it.
   scene.still_water_level = water_surface;
   build_tank(c, scene);
@@ -238,12 +245,10 @@ Scene<2> build_scene(const Case& c) {
     const bool water_column = i < water_columns;
     if (water_column)
       for (int j = 0; j < water_rows; ++j) {
-        const Vec2 x{column_x, water_row_y[static_cast<std::size_t>(j)]};
+        const auto row = static_cast<std::size_t>(j);
+        const Vec2 x{column_x, water_row.centre[row]};
         if (distance_to_solids(scene, x) <= 0.0) continue;
-        // Hydrostatic density from P = rho_0 g (mass above the row's centre) through the
-        // inverse Tait law; the row heights above are spaced to match it.
-        const double pressure = water.rest_density * c.gravity * dp * (water_rows - j - 0.5);
-        scene.fluid.add(x, Phase::water, tait_density(water, pressure));
+        scene.fluid.add(x, Phase::water, water_row.density[row]);
       }
     // Air fills the rest of the column on the uncompressed lattice, from the water's surface.
     const double air_base = water_column ? water_surface : 0.0;
