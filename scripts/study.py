@@ -175,9 +175,13 @@ def report(args, out, log):
         f"{args.series_dp} --vn-dp {args.vn_dp} --conv {','.join(args.conv)}`. ")
     add(f"**Resolution:** LS and P45 at dp = {args.dp} m; Wn at dp = {args.series_dp} m; Vn at "
         f"dp = {args.vn_dp} m; convergence at dp = {', '.join(args.conv)} m. The spec's production "
-        "resolution is dp = 0.0033 m: it did not fit the time of the session on 2 cores (see the "
-        "wall times below), so every figure here is a coarse-resolution figure and says so. "
-        "Nothing was tuned toward a published result.\n")
+        "resolution is dp = 0.0033 m: "
+        + ("only the CONV run at 0.0033 has it; the other parts did not fit the time of the "
+           "session on 2 cores (see the wall times below), so their figures are coarse-resolution "
+           "figures and say so. " if "0.0033" in args.conv else
+           "it did not fit the time of the session on 2 cores (see the wall times below), so "
+           "every figure here is a coarse-resolution figure and says so. ")
+        + "Nothing was tuned toward a published result.\n")
     add("## Set-up\n")
     add("| ID | B (m) | M (kg/m) | drop (m) | c_W (m/s) | tank (m) | case |")
     add("| --- | --- | --- | --- | --- | --- | --- |")
@@ -428,7 +432,8 @@ def report(args, out, log):
     missing = [dp for dp in ("0.0033", "0.0025") if dp not in args.conv]
     if missing:
         estimates = {"0.0033": "about 24 min", "0.0025": "about 55 min"}  # docs/performance.md
-        add(f"dp = {' and '.join(missing)} m of the spec's CONV set were not run: at the measured "
+        verb = "was" if len(missing) == 1 else "were"
+        add(f"dp = {' and '.join(missing)} m of the spec's CONV set {verb} not run: at the measured "
             "4.5 M fluid particle-steps/s (docs/performance.md) P45 with air takes "
             + " and ".join(f"{estimates[dp]} at dp = {dp}" for dp in missing)
             + " on 2 cores, beyond this session. "
