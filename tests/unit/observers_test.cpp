@@ -50,3 +50,19 @@ TEST(PhaseMixing, SingleParticlesOfOnePhaseInsideTheOtherAreCounted) {
   EXPECT_EQ(mixing.air_in_water, 1u);
   EXPECT_EQ(mixing.water_in_air, 1u);
 }
+
+// The water level's column tops use only dp-wide bins wholly inside the cut 3 dp off the walls. A
+// wall column that leans out of the cut near the surface leaves its lower part in a bin the cut
+// crosses; counted, that bin's top would sit 3 dp below the flat surface.
+TEST(WaterLevel, ABinTheWallCutCrossesIsNotCounted) {
+  const double dp = 0.01;
+  Scene<2> scene = layered(dp, 10); // columns at (i + 1/2) dp, i = 0..19, tops at 9.5 dp
+  scene.tank.present = true;
+  scene.tank.inner_layer_lower = {-3.27 * dp, -1.0}; // the cut x_low = -0.27 dp: bin -1 is cut
+  scene.tank.inner_layer_upper = {40.0 * dp, 1.0};
+  for (int j = 0; j < 10; ++j) // the leaning column: in the cut below row 7, outside it above
+    scene.fluid.add({(j < 7 ? -0.2 : -0.4) * dp, (j + 0.5) * dp}, Phase::water, 1000.0);
+  const FluidReading reading = read_fluid(scene, dp, {0.0, -9.81});
+  EXPECT_NEAR(reading.water_level_spread, 0.0, 1e-12);
+  EXPECT_NEAR(reading.water_level, 10.0 * dp, 1e-12);
+}

@@ -59,7 +59,7 @@ ProbeReading read_plate_probes(const PlateProbes& probes, const Scene<2>& scene)
 FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity) {
   FluidReading r;
   const auto& f = scene.fluid;
-  // Column tops of the water, in dp-wide bins between x_low and x_high (3 dp off the walls).
+  // Column tops of the water, in dp-wide bins wholly between x_low and x_high (3 dp off the walls).
   double x_low = -1e300, x_high = 1e300;
   if (scene.tank.present) {
     x_low = scene.tank.inner_layer_lower[0] + 3.0 * dp;
@@ -81,8 +81,11 @@ FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity) {
       for (const auto& body : scene.bodies)
         under_body =
             under_body || (x[0] > body.lower()[0] - 3.0 * dp && x[0] < body.upper()[0] + 3.0 * dp);
-      if (x[0] > x_low && x[0] < x_high && !under_body) {
-        const long bin = static_cast<long>(std::floor(x[0] / dp));
+      const long bin = static_cast<long>(std::floor(x[0] / dp));
+      // Only bins wholly inside [x_low, x_high]: a bin the cut crosses holds part of a column
+      // (the wall columns lean) and its top would be a particle below the surface.
+      const bool whole_bin = bin * dp >= x_low && (bin + 1) * dp <= x_high;
+      if (whole_bin && !under_body) {
         auto [it, inserted] = column_top.try_emplace(bin, x[1]);
         if (!inserted) it->second = std::max(it->second, x[1]);
       }
