@@ -124,7 +124,7 @@ class Hydrostatic(Case):
                "gradient came out 4–9 % steeper than ρg (at y = 0.1 m +4.8 % against ρ₀g(0.6 − y), "
                "+5.3 % against the exact solution; the spec's §5.5 reports the same). With the rows "
                "compressed as their density says, every probe is within 1.1 % of the exact solution. "
-               "What remains is nearly a uniform offset: the column sinks 0.38 dp onto its wall "
+               "What remains is nearly a uniform offset: the column sinks 0.39 dp onto its wall "
                "stand-off while settling, an error of first order in dp (the convergence case).")
 
     def runs(self, quick):
@@ -176,21 +176,23 @@ class Hydrostatic(Case):
         return metrics, fig
 
 class HydrostaticAir(Case):
-    known_quick_failures = ("interface column-top spread", "max water speed", "max air speed")
-    known = ("At dp = 0.01 the interface column tops spread over about 1 dp (just over the ±0.5 dp "
-             "tolerance) and spurious speeds of 0.04 m/s remain after 0.5 s of settling (issue: "
+    known_quick_failures = ("max water speed", "max air speed")
+    known = ("At dp = 0.01 spurious speeds of about 0.04 m/s remain after 0.5 s of settling (issue: "
              "air-phase fidelity).")
     name = "hydrostatic_air"
     title = "Hydrostatic tank, water with air above"
-    finding = ("Both failures sit next to the side walls. In the last frame (t = 0.5 s) the water's "
-               "column tops more than 4 lattice columns from the walls spread over 0.31 dp; the "
-               "third and fourth columns from each wall stand 0.7 and 1.0 dp above the median. The "
-               "columns at the wall lean: near the surface, where less pressure holds them against "
-               "the wall, they stand further off it. The fastest water particle of each frame after "
-               "release is in the column at the right wall, 6–7 cm below the surface (0.029 m/s), "
-               "while 99 % of the water moves slower than 0.015 m/s. No air particle lies below the "
-               "surface within 3 dp of a wall. (Frames of the run read back in Python; not computed "
-               "by this script.)")
+    finding = ("Both failures sit next to the side walls. The spread of 1.03 dp comes from the third "
+               "and fourth columns from each wall, which stand 0.7 and 1.0 dp above the median; the "
+               "column tops more than 4 columns from the walls spread over 0.31 dp (last frame, "
+               "t = 0.5 s). The columns at the wall lean: near the surface, where less pressure holds "
+               "them against the wall, they stand further off it. The fastest water particle of each "
+               "frame after release is in the column at the right wall, 6–7 cm below the surface "
+               "(0.029 m/s), while 99 % of the water moves slower than 0.015 m/s. No air particle "
+               "lies below the surface within 3 dp of a wall. (Frames read back in Python; not "
+               "computed by this script.) At dp 0.0033 (run once, before the water-level observer "
+               "counted only whole bins, so its spread is not shown) the spurious speeds pass: "
+               "0.022 m/s water and 0.013 m/s air, with the pressures within 0.4 % and the mean "
+               "air gauge pressure at 14 Pa.")
     reference = ("Exact: the still-water pressure of the compressed Tait water (as for the "
                  "water-only tank) in the water, zero air gauge pressure, fluid at rest "
                  "(method.md §3 case 1). Tolerances: water pressure within 3 % at y = 0.1–0.5 m, "
@@ -492,7 +494,7 @@ class PlateNoAir(Case):
              "smeared over 2h = 6 cm: the peak stays below half of the acoustic bound.")
 
     def runs(self, quick):
-        dp = 0.02 if quick else 0.005
+        dp = 0.02 if quick else 0.0033
         sets = [f"resolution.dp={dp}", "air.enabled=false", "output.snapshot_interval=0.05"]
         return {"P45": ("cases/plate_drop.toml", sets), "LS": ("cases/lin_shieh.toml", sets)}
 
