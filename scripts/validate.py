@@ -78,6 +78,12 @@ def still_water_pressure(y, depth, sound_speed, rho0=RHO_W, gamma=7.0):
     return b * (base ** (1 / k) - 1)
 
 
+def tank_exact_pressure(y, dp):
+    """The exact pressure of the 0.6 m still-water tank of cases/validation (c_W = 14 m/s): its
+    round(0.6/dp) rows hold the mass of that depth of rest-density water."""
+    return still_water_pressure(y, round(0.6 / dp) * dp, 14.0)
+
+
 class Metric:
     def __init__(self, name, value, limit_text, passed, unit=""):
         self.name, self.value, self.limit_text, self.passed, self.unit = name, value, limit_text, passed, unit
@@ -137,12 +143,11 @@ class Hydrostatic(Case):
         tol = 0.05 if quick else 0.03
         t = data["t"]
         last = [i for i, ti in enumerate(t) if ti >= t[-1] - 0.25]  # last 0.25 s, averaged
-        depth = round(0.6 / dp) * dp  # the rows' mass, as a depth of rest-density water
         metrics = []
         errors = []
         for k, y in enumerate([0.1, 0.2, 0.3, 0.4, 0.5]):
             p = sum(data[f"pt{k + 1}"][i] for i in last) / len(last)
-            exact = still_water_pressure(y, depth, 14.0)
+            exact = tank_exact_pressure(y, dp)
             errors.append((y, p, exact, RHO_W * G * (0.6 - y)))
             metrics.append(Metric(f"P(y = {y} m) / exact − 1", p / exact - 1, f"|·| ≤ {tol:.0%}",
                                   abs(p / exact - 1) <= tol))
@@ -210,12 +215,11 @@ class HydrostaticAir(Case):
         tol = 0.05 if quick else 0.03
         t = data["t"]
         last = [i for i, ti in enumerate(t) if ti >= t[-1] - 0.1]
-        depth = round(0.6 / dp) * dp
         metrics = []
         for k, y in enumerate([0.1, 0.3, 0.5]):
             col = f"pt{[0.1, 0.2, 0.3, 0.4, 0.5].index(y) + 1}"
             p = sum(data[col][i] for i in last) / len(last)
-            exact = still_water_pressure(y, depth, 14.0)
+            exact = tank_exact_pressure(y, dp)
             metrics.append(Metric(f"P(y = {y} m) / exact − 1", p / exact - 1, f"|·| ≤ {tol:.0%}",
                                   abs(p / exact - 1) <= tol))
         after = [i for i, ti in enumerate(t) if ti >= 0.0]
@@ -549,11 +553,10 @@ class Convergence(Case):
         for dp in self.resolutions(quick)["hydrostatic"]:
             data, _ = results[f"hydrostatic_{dp}"]
             last = [i for i, ti in enumerate(data["t"]) if ti >= data["t"][-1] - 0.25]
-            depth = round(0.6 / dp) * dp
             worst = 0.0
             for k, y in enumerate([0.1, 0.2, 0.3, 0.4, 0.5]):
                 p = sum(data[f"pt{k + 1}"][i] for i in last) / len(last)
-                worst = max(worst, abs(p / still_water_pressure(y, depth, 14.0) - 1))
+                worst = max(worst, abs(p / tank_exact_pressure(y, dp) - 1))
             errors["hydrostatic"].append((dp, worst))
         a = 0.25
         for dp in self.resolutions(quick)["dam_break"]:

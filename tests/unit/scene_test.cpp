@@ -67,11 +67,8 @@ TEST(WaterColumn, SurfaceIsTheExactSurfaceOfCompressedWater) {
   for (double dp : {0.02, 0.01}) {
     const Case c = still_water_case(dp);
     const Scene<2> scene = build_scene(c);
-    const double rho_g = c.water_density * c.gravity;
-    const double b = c.water_density * c.water_sound_speed * c.water_sound_speed / c.water_gamma;
-    const double k = (c.water_gamma - 1.0) / c.water_gamma;
     const double depth = std::round(c.water_depth / dp) * dp;
-    const double exact_surface = b * (std::pow(1.0 + rho_g * depth / b, k) - 1.0) / (k * rho_g);
+    const double exact_surface = test::StillWater(c, depth).surface();
     EXPECT_NEAR(scene.still_water_level, exact_surface, 0.01 * dp) << "dp = " << dp;
     // 8.3 mm below the uncompressed depth at c_W = 14: the compression is not negligible.
     EXPECT_GT(depth - scene.still_water_level, 0.008);

@@ -4,6 +4,7 @@
 #include "slamsph/case/case.hpp"
 #include "slamsph/scene/scene.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,20 @@ inline ReactionBalance reaction_balance(const Scene<2>& s, const Vec2& gravity) 
     balance.residual += s.solids.force[k];
   return balance;
 }
+
+/// Exact still water of the case's Tait water (docs/method.md C24) whose column weighs
+/// rho_0 g depth per unit area on y = 0: dP/dy = -rho(P) g, so (1 + P/B)^k, k = (gamma-1)/gamma,
+/// falls linearly with y, from its value at the bottom to 1 at the surface.
+struct StillWater {
+  double b, k, rho_g, bottom_power;
+  StillWater(const Case& c, double depth)
+      : b(c.water_density * c.water_sound_speed * c.water_sound_speed / c.water_gamma),
+        k((c.water_gamma - 1.0) / c.water_gamma), rho_g(c.water_density * c.gravity),
+        bottom_power(std::pow(1.0 + rho_g * depth / b, k)) {}
+  double pressure(double y) const {
+    return b * (std::pow(bottom_power - k * rho_g * y / b, 1.0 / k) - 1.0);
+  }
+  double surface() const { return (bottom_power - 1.0) * b / (k * rho_g); }
+};
 
 } // namespace slamsph::test

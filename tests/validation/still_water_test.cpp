@@ -2,28 +2,13 @@
 // after settling, the kernel-interpolated pressure matches the exact still-water pressure of the
 // compressed Tait water within 5 %, the bottom force carries the water's weight, and no particle
 // has crossed a wall.
+#include "../unit/test_support.hpp"
 #include "slamsph/observe/observers.hpp"
 #include "slamsph/solver/solver.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 using namespace slamsph;
-
-namespace {
-
-// Exact pressure of still Tait water whose column weighs rho_0 g depth per unit area on y = 0:
-// dP/dy = -rho(P) g, so (1 + P/B)^((gamma-1)/gamma) falls linearly with y (docs/method.md C24).
-double still_water_pressure(double y, double depth, double rho0, double sound_speed, double gamma,
-                            double gravity) {
-  const double b = rho0 * sound_speed * sound_speed / gamma;
-  const double k = (gamma - 1.0) / gamma;
-  const double base = std::pow(1.0 + rho0 * gravity * depth / b, k) - k * rho0 * gravity * y / b;
-  return b * (std::pow(base, 1.0 / k) - 1.0);
-}
-
-} // namespace
 
 TEST(StillWater, HydrostaticPressureAfterSettling) {
   const Case c = load_case_from_string(R"(
@@ -50,8 +35,8 @@ end = 0.0
 
   const Scene<2>& scene = solver.scene();
   for (double y : {0.2, 0.3, 0.4}) {
-    const double expected = still_water_pressure(y, c.water_depth, c.water_density,
-                                                 c.water_sound_speed, c.water_gamma, c.gravity);
+    // exact for the compressed Tait water (docs/method.md C24)
+    const double expected = test::StillWater(c, c.water_depth).pressure(y);
     const double p = interpolate_pressure(scene, c.smoothing_length(), {0.0, y});
     EXPECT_NEAR(p, expected, 0.05 * expected) << "y = " << y;
   }
