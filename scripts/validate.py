@@ -186,18 +186,17 @@ class HydrostaticAir(Case):
              "air-phase fidelity).")
     name = "hydrostatic_air"
     title = "Hydrostatic tank, water with air above"
-    finding = ("Both failures sit next to the side walls. The spread of 1.03 dp comes from the third "
-               "and fourth columns from each wall, which stand 0.7 and 1.0 dp above the median; the "
-               "column tops more than 4 columns from the walls spread over 0.31 dp (last frame, "
-               "t = 0.5 s). The columns at the wall lean: near the surface, where less pressure holds "
-               "them against the wall, they stand further off it. The fastest water particle of each "
-               "frame after release is in the column at the right wall, 6–7 cm below the surface "
-               "(0.029 m/s), while 99 % of the water moves slower than 0.015 m/s. No air particle "
-               "lies below the surface within 3 dp of a wall. (Frames read back in Python; not "
-               "computed by this script.) At dp 0.0033 (run once, before the water-level observer "
-               "counted only whole bins, so its spread is not shown) the spurious speeds pass: "
-               "0.022 m/s water and 0.013 m/s air, with the pressures within 0.4 % and the mean "
-               "air gauge pressure at 14 Pa.")
+    finding = ("At dp 0.0033 every check passes but the flatness of the interface, and that failure "
+               "sits next to the side walls. The spread of 1.53 dp (t = 0.49 s) comes from the first "
+               "five whole bins at each wall: in the last frame (t = 0.5 s) the first stands 0.96 dp "
+               "above the median and the fifth 0.57 dp below it, while the column tops more than 10 "
+               "bins from the walls spread over 0.15 dp. The disturbance at the walls grows after the "
+               "settling: the spread over all bins is 0.39, 0.70 and 1.53 dp in the frames at t = 0, "
+               "0.25 and 0.5 s, and 0.08, 0.19 and 0.15 dp away from the walls. The fastest water "
+               "particle (0.020–0.022 m/s) is in the column at the right wall, 5.5 cm below the "
+               "surface. (Frames read back in Python; not computed by this script.) At dp 0.005 the "
+               "spread was 1.03 dp, from the third and fourth columns from each wall, and the water "
+               "speed failed at 0.029 m/s, also at the right wall.")
     reference = ("Exact: the still-water pressure of the compressed Tait water (as for the "
                  "water-only tank) in the water, zero air gauge pressure, fluid at rest "
                  "(method.md §3 case 1). Tolerances: water pressure within 3 % at y = 0.1–0.5 m, "
@@ -206,12 +205,12 @@ class HydrostaticAir(Case):
                  "speeds below 1 % of √(gH) = 0.024 m/s, all after settling.")
 
     def runs(self, quick):
-        sets = ["resolution.dp=0.01"] if quick else ["resolution.dp=0.005"]
+        sets = ["resolution.dp=0.01"] if quick else ["resolution.dp=0.0033"]
         return {"": ("cases/validation/hydrostatic_air.toml", sets)}
 
     def evaluate(self, results, quick, plot_path):
         data, summary = results[""]
-        dp = 0.01 if quick else 0.005
+        dp = 0.01 if quick else 0.0033
         tol = 0.05 if quick else 0.03
         t = data["t"]
         last = [i for i, ti in enumerate(t) if ti >= t[-1] - 0.1]
@@ -259,10 +258,13 @@ class AirDrop(Case):
              "Lowering it helps only in part: at dp 0.01, α_A = 0.1 and 0.05 (stable only with "
              "cfl 0.25, docs/method.md C21) give 1.87 % and 1.65 % against 3.38 %, and leave "
              "spurious air speeds of 0.2 m/s in still air (docs/validation/air_options.md).")
-    finding = known
+    finding = (known + " The drag falls with dp as √ν_A, as a laminar boundary layer's would "
+               "(ν_A ∝ h): 3.38 %, 2.37 % and 1.97 % of the weight at dp 0.01, 0.005 and 0.0033 "
+               "(ratios 1.43 and 1.20 against √2 = 1.41 and √1.52 = 1.23). On that trend it would "
+               "reach 1 % only near dp 0.0009, so the check fails at any resolution this study can run.")
 
     def runs(self, quick):
-        sets = ["resolution.dp=0.02"] if quick else ["resolution.dp=0.005"]
+        sets = ["resolution.dp=0.02"] if quick else ["resolution.dp=0.0033"]
         return {"": ("cases/validation/air_drop.toml", sets)}
 
     def evaluate(self, results, quick, plot_path):
@@ -313,6 +315,19 @@ class SqueezeFloor(Case):
                  "plate speed and the gap at which it occurs; edge air speed u* = √(3σg/(2ρ_A)) "
                  "= 39.8 m/s. Issue requirement at dp = 0.0033: peak speed within 5 % for B = 0.45.")
     full_only = True
+    finding = ("The plate slows too early, as a viscous squeeze film would. At dp 0.0033 its "
+               "acceleration leaves −g (by 5 % of g) at a gap of 47.7 mm (62.5 mm at dp 0.005); the "
+               "speed peaks at 1.208 m/s at a gap of 16.6 mm (19.1 mm at dp 0.005), where the inviscid "
+               "model peaks at 1.301 m/s at 7.4 mm. The air's artificial viscosity ν_A = α h c_A / 8 "
+               "= 0.062 m²/s at dp 0.0033 gives a lubrication force μ V B³/h³ (μ = ρ_A ν_A) that "
+               "equals the plate's weight at V = 1.2 m/s when h ≈ 24 mm, so in this film it outweighs "
+               "the inertial pressure of the model (an estimate, not computed by this script); and "
+               "the gap at the peak shrinks with dp as ν_A^(1/3), as a viscous film's would (19.1 → "
+               "16.6 mm is 1.15×, (0.005/0.0033)^(1/3) is 1.15). The run then stops at t = 0.144 s "
+               "at a gap of 3.5 mm (1.05 dp): the film under the plate is two particle layers thick, "
+               "lying in the floor's stand-off, and one of its particles, streaming out at 25 m/s, "
+               "has expanded below 0.5 ρ_A (the run-safety check, docs/method.md §1.14). The same "
+               "happened at dp 0.005 at a gap of 3.5 mm (0.7 dp).")
 
     dp = 0.0033  # the issue's resolution; --squeeze-dp changes it (the page says which ran)
 
