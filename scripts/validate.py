@@ -364,24 +364,27 @@ class DamBreak(Case):
                  "for T ≤ 3, H within 10 % for τ ≤ 3. The column settles for 0.3 s behind a gate "
                  "that opens at t = 0 (`water.gate`, docs/method.md C19).")
     known_quick_failures = ("front", "column")
-    known = ("The column falls as measured until τ ≈ 2 (within 5 % for τ ≤ 1.84 at dp 0.005), then "
-             "drains too slowly: H/2a is 0.425 against 0.33 at τ = 2.7. Free slip of the water "
-             "along the walls (`physics.water_wall_viscosity = false`, docs/method.md C20) halves "
-             "the late error (20 % at τ = 2.7); a lower bulk viscosity (α = 0.1, cfl 0.25) does "
-             "not (25 %), and neither does clipping the water's tension to zero (tried, not "
-             "kept). The late error falls with dp: 23.6 % at τ = 2.7 at dp 0.0025 (not run by "
-             "this script). The front is within 10 % throughout.")
-    finding = known
+    known = ("The column falls as measured until τ ≈ 2, then drains too slowly (in the full set, "
+             "27.4 % high at τ = 2.7 at dp 0.0033); see the full page. At the quick set's dp 0.0125 "
+             "the front is slow as well.")
+    finding = ("At dp 0.0033 the front is within 8.5 % of Martin & Moyce and the column within 4 % "
+               "for τ ≤ 1.84, then drains too slowly: 9.4 % high at τ = 2.0 and H/2a = 0.420 against "
+               "0.33 at τ = 2.7 (27.4 %; 32.6 % at dp 0.005). Before the compressed initial column "
+               "(docs/method.md C24), at dp 0.005, free slip of the water along the walls "
+               "(`physics.water_wall_viscosity = false`, C20) halved the late error (20 % at τ = 2.7), "
+               "a lower bulk viscosity (α = 0.1, cfl 0.25) did not (25 %), nor did clipping the "
+               "water's tension to zero (tried, not kept), and dp 0.0025 gave 23.6 %; these were "
+               "not rerun.")
 
     def runs(self, quick):
-        dp = 0.0125 if quick else 0.005
+        dp = 0.0125 if quick else 0.0033
         # to t = 0.5 s: T = 4.4 for the front, tau = 3.1 for the height
         return {"": ("cases/dam_break.toml", [f"resolution.dp={dp}", "output.water_front=true",
                                               "output.interval=0.002", "time.end=0.5"])}
 
     def evaluate(self, results, quick, plot_path):
         data, summary = results[""]
-        a, dp = 0.25, (0.0125 if quick else 0.005)
+        a, dp = 0.25, (0.0125 if quick else 0.0033)
         scale = math.sqrt(2 * G / a)
         released = [i for i, ti in enumerate(data["t"]) if ti >= 0.0]  # after the gate opens
         T = [data["t"][i] * scale for i in released]
