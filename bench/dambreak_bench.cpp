@@ -5,6 +5,8 @@
 // No assertions: figures only.
 //   bench_dambreak [--only dambreak|p45] [--repeats N] [--scale S]   (S scales the step counts)
 //   bench_dambreak --sizes [--repeats N]   the dam break at ~10 k, 49 k, 195 k, 1 M and 2 M
+//   --set key=value (repeatable) adds a case override to every run, e.g.
+//   --set physics.pair_precision=float
 #include "slamsph/case/case.hpp"
 #include "slamsph/solver/solver.hpp"
 
@@ -107,6 +109,7 @@ int main(int argc, char** argv) {
       {"p45", source + "/cases/plate_drop.toml", {"resolution.dp=0.0033"}, 200},
   };
   std::string only;
+  std::vector<std::string> extra_overrides;
   int repeats = 5;
   double scale = 1.0;
   for (int i = 1; i < argc; ++i) {
@@ -126,16 +129,20 @@ int main(int argc, char** argv) {
       repeats = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--scale") && i + 1 < argc)
       scale = std::stod(argv[++i]);
+    else if (!std::strcmp(argv[i], "--set") && i + 1 < argc)
+      extra_overrides.emplace_back(argv[++i]);
     else {
       std::fprintf(stderr, "usage: bench_dambreak [--sizes] [--only dambreak|p45] [--repeats N] "
-                           "[--scale S]\n");
+                           "[--scale S] [--set key=value ...]\n");
       return 2;
     }
   }
   try {
     for (const auto& bench : cases) {
       if (!only.empty() && bench.label != only) continue;
-      const slamsph::Case c = slamsph::load_case(bench.file, bench.overrides);
+      std::vector<std::string> overrides = bench.overrides;
+      overrides.insert(overrides.end(), extra_overrides.begin(), extra_overrides.end());
+      const slamsph::Case c = slamsph::load_case(bench.file, overrides);
       const int steps = std::max(1, static_cast<int>(std::lround(bench.steps * scale)));
       std::vector<double> fluid_rates, pair_rates;
       for (int r = 0; r < repeats; ++r) {
@@ -155,13 +162,15 @@ int main(int argc, char** argv) {
         fluid_rates.push_back(fluid_rate);
         pair_rates.push_back(pair_rate);
         std::printf(
-            "{\"case\": \"%s\", \"dp\": %g, \"threads\": %d, \"fluid_particles\": %zu, "
+            "{\"case\": \"%s\", \"dp\": %g, \"pair_precision\": \"%s\", \"threads\": %d, "
+            "\"fluid_particles\": %zu, "
             "\"particles\": %zu, \"steps\": %d, \"wall_seconds\": %.3f, "
             "\"fluid_particle_steps_per_second\": %.4g, \"pair_interactions_per_second\": %.4g, "
             "\"mean_fluid_neighbours\": %.2f, \"mean_solid_neighbours_of_fluid\": %.2f, "
             "\"bytes_per_particle\": %.1f}\n",
-            bench.label.c_str(), c.dp, omp_get_max_threads(), fluid, total, steps, seconds,
-            fluid_rate, pair_rate, pairs.fluid_fluid / static_cast<double>(fluid),
+            bench.label.c_str(), c.dp, c.pair_precision.c_str(), omp_get_max_threads(), fluid,
+            total, steps, seconds, fluid_rate, pair_rate,
+            pairs.fluid_fluid / static_cast<double>(fluid),
             pairs.fluid_solid / static_cast<double>(fluid),
             peak_rss_bytes() / static_cast<double>(total));
         std::fflush(stdout);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -109,11 +110,40 @@ Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<Candida
   return sum;
 }
 
+// The cloud's fields rounded to float, as the solver's single-precision mirrors hold them.
+struct SingleCloud {
+  std::vector<std::array<float, 2>> velocity;
+  std::vector<float> density, inverse_density, pressure, alpha, phase_index;
+  explicit SingleCloud(const Cloud& c) {
+    for (std::size_t i = 0; i < c.position.size(); ++i) {
+      velocity.push_back(
+          {static_cast<float>(c.velocity[i][0]), static_cast<float>(c.velocity[i][1])});
+      density.push_back(static_cast<float>(c.density[i]));
+      inverse_density.push_back(static_cast<float>(c.inverse_density[i]));
+      pressure.push_back(static_cast<float>(c.pressure[i]));
+      alpha.push_back(static_cast<float>(c.alpha[i]));
+      phase_index.push_back(static_cast<float>(c.phase_index[i]));
+    }
+  }
+};
+
+// The sum in double precision: a few roundings per term, summed in another order, are 1e-13 of
+// the sum of |terms|. In single precision (docs/method.md C25): about 20 roundings of the unit
+// roundoff 6e-8 per term (x_ab and every field rounded to float, then the arithmetic), and a few
+// more in each lane's running sum and in the tree that adds the lanes, so 3e-6 of the sum of
+// |terms| (measured: between 3e-7 and 3e-6 of it).
 void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges,
-                       bool approaching_only, double background_pressure = 0.0) {
+                       bool approaching_only, double background_pressure = 0.0,
+                       bool single_precision = false) {
   FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
                             c.inverse_density.data(), c.pressure.data(), c.alpha.data(),
                             c.phase_index.data(),     c.position.size()};
+  const SingleCloud single(c);
+  FluidPairFields<2, float> single_fields{c.position.data(),         single.velocity.data(),
+                                          single.density.data(),     single.inverse_density.data(),
+                                          single.pressure.data(),    single.alpha.data(),
+                                          single.phase_index.data(), c.position.size()};
+  const double tolerance = single_precision ? 3e-6 : 1e-13;
   const WendlandC2<2> kernel(h);
   for (std::size_t a = 0; a < c.position.size(); ++a) {
     const int phase_a = static_cast<int>(c.phase_index[a]);
@@ -121,16 +151,17 @@ void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges
         c.position[a],        c.velocity[a], c.density[a],
         c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
         c.phase_index[a]};
+    const FluidPairConstants k = constants_for(phase_a, approaching_only, background_pressure);
+    const int count = static_cast<int>(ranges.size());
     const FluidPairSums<2> sums =
-        sum_fluid_pairs(fields, constants_for(phase_a, approaching_only, background_pressure),
-                        kernel, particle, ranges.data(), static_cast<int>(ranges.size()));
+        single_precision ? sum_fluid_pairs(single_fields, k, kernel, particle, ranges.data(), count)
+                         : sum_fluid_pairs(fields, k, kernel, particle, ranges.data(), count);
     const Reference expected = reference_sum(c, a, ranges, approaching_only, background_pressure);
-    // a few roundings per term, summed in another order: 1e-13 of the sum of |terms|
-    EXPECT_NEAR(sums.density_rate, expected.density_rate, 1e-13 * expected.density_rate_scale)
+    EXPECT_NEAR(sums.density_rate, expected.density_rate, tolerance * expected.density_rate_scale)
         << "particle " << a;
     for (int d = 0; d < 2; ++d)
       EXPECT_NEAR(sums.acceleration[d], expected.acceleration[d],
-                  1e-13 * expected.acceleration_scale[d])
+                  tolerance * expected.acceleration_scale[d])
           << "particle " << a << ", component " << d;
   }
 }
@@ -160,6 +191,20 @@ TEST(FluidPairs, SumMatchesWithFewerParticlesThanLanes) {
   const Cloud c = make_cloud(5, 11);
   expect_sums_match(c, {{0, 5}}, false);
   expect_sums_match(c, {{0, 2}, {2, 5}}, true);
+}
+
+TEST(FluidPairs, SinglePrecisionSumMatchesTermByTermSumInDouble) {
+  // 16 lanes: ranges of lengths 0, 1, 15, 16, 17 and 40, and clouds smaller than a group
+  const Cloud c = make_cloud(89, 17);
+  const std::vector<CandidateRange> ranges{{0, 15},  {15, 15}, {15, 16},
+                                           {16, 32}, {32, 49}, {49, 89}};
+  for (const bool approaching_only : {false, true}) {
+    expect_sums_match(c, ranges, approaching_only, 0.0, true);
+    expect_sums_match(c, ranges, approaching_only, 2.0e3, true);
+  }
+  const Cloud small = make_cloud(12, 19);
+  expect_sums_match(small, {{0, 12}}, false, 0.0, true);
+  expect_sums_match(small, {{0, 5}, {5, 12}}, true, 0.0, true);
 }
 
 TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {

@@ -115,6 +115,13 @@ const std::vector<KeySpec>& schema_table() {
        "all: viscosity on every pair; approaching: only where v_ab . x_ab < 0 (method.md A5).",
        nullptr,
        {"all", "approaching"}},
+      {"physics.pair_precision",
+       &Case::pair_precision,
+       "-",
+       "Arithmetic of the fluid-fluid pair sum: double, or float (x_ab formed in double and "
+       "every state kept in double; twice the SIMD lanes) (docs/method.md C25).",
+       nullptr,
+       {"double", "float"}},
       {"physics.air_wall_viscosity", &Case::air_wall_viscosity, "-",
        "Boundary viscosity (method.md §1.7) on air particles; false: air slips freely along "
        "solids (the boundary force still holds it off), water keeps its boundary viscosity "

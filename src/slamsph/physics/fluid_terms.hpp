@@ -7,14 +7,16 @@
 namespace slamsph {
 
 // Continuity, volume form (paper eq. 1, MR2012): d rho_a/dt += rho_a (m_b/rho_b) v_ab . grad_a W_ab
-inline double continuity_term(double density_a, double volume_b, double v_ab_dot_grad_w) {
+template <typename Real>
+inline Real continuity_term(Real density_a, Real volume_b, Real v_ab_dot_grad_w) {
   return density_a * volume_b * v_ab_dot_grad_w;
 }
 
 // Pressure term (paper eq. 3): (P_a + P_b) / (rho_a rho_b), from the particles' 1/rho (computed
 // once per particle and step, so the pair loop does not divide).
-inline double pressure_term(double pressure_a, double pressure_b, double inverse_density_a,
-                            double inverse_density_b) {
+template <typename Real>
+inline Real pressure_term(Real pressure_a, Real pressure_b, Real inverse_density_a,
+                          Real inverse_density_b) {
   return (pressure_a + pressure_b) * (inverse_density_a * inverse_density_b);
 }
 
@@ -26,7 +28,8 @@ inline double interface_coefficient(double epsilon, double rest_density_a, doubl
 
 // Interface term (MR2012, paper eq. 4): R_ab = eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)| |pressure
 // term|, given the pair's interface coefficient.
-inline double interface_term(double interface_coefficient_ab, double pressure_term_ab) {
+template <typename Real>
+inline Real interface_term(Real interface_coefficient_ab, Real pressure_term_ab) {
   return interface_coefficient_ab * std::abs(pressure_term_ab);
 }
 
@@ -49,17 +52,21 @@ inline double unlike_phase_viscosity_ratio(double nu_a, double nu_b, double dens
 // [nu/rho]_ab of eqs. 7-8 as numerator / denominator, so that a SIMD pair loop that evaluates
 // both forms and selects one divides once: like phases (nu_a + nu_b) / (rho_a + rho_b), unlike
 // phases 2 nu_a nu_b / (nu_a rho_a + nu_b rho_b).
+// (Real is double, or float for the single-precision pair sum.)
+template <typename Real = double>
 struct ViscosityRatio {
-  double numerator;
-  double denominator;
+  Real numerator;
+  Real denominator;
 };
-inline ViscosityRatio like_phase_viscosity_fraction(double nu_a, double nu_b, double density_a,
-                                                    double density_b) {
+template <typename Real>
+inline ViscosityRatio<Real> like_phase_viscosity_fraction(Real nu_a, Real nu_b, Real density_a,
+                                                          Real density_b) {
   return {nu_a + nu_b, density_a + density_b};
 }
-inline ViscosityRatio unlike_phase_viscosity_fraction(double nu_a, double nu_b, double density_a,
-                                                      double density_b) {
-  return {2.0 * nu_a * nu_b, nu_a * density_a + nu_b * density_b};
+template <typename Real>
+inline ViscosityRatio<Real> unlike_phase_viscosity_fraction(Real nu_a, Real nu_b, Real density_a,
+                                                            Real density_b) {
+  return {Real(2) * nu_a * nu_b, nu_a * density_a + nu_b * density_b};
 }
 
 // Viscosity (paper eq. 6): Pi_ab = -8 [nu/rho]_ab (v_ab . x_ab) / (r h), given 8/h
@@ -69,8 +76,9 @@ inline double viscosity_term(double viscosity_ratio, double v_ab_dot_x_ab, doubl
 }
 
 // The same with [nu/rho]_ab as a fraction: one division for the ratio and 1/r together.
-inline double viscosity_term(const ViscosityRatio& viscosity_ratio, double v_ab_dot_x_ab, double r,
-                             double eight_over_smoothing_length) {
+template <typename Real>
+inline Real viscosity_term(const ViscosityRatio<Real>& viscosity_ratio, Real v_ab_dot_x_ab, Real r,
+                           Real eight_over_smoothing_length) {
   return -eight_over_smoothing_length * viscosity_ratio.numerator * v_ab_dot_x_ab /
          (viscosity_ratio.denominator * r);
 }

@@ -51,10 +51,11 @@ struct WendlandC2 {
   }
 
   /// The same F(r) without a branch, for SIMD pair loops: (1 - q/2) is clamped at zero, so F is
-  /// exactly zero for q >= 2.
-  double gradient_factor_unchecked(double r) const {
-    const double s = std::max(1.0 - 0.5 * r * inverse_smoothing_length, 0.0);
-    return gradient_normalisation * s * s * s;
+  /// exactly zero for q >= 2. Real is double, or float for the single-precision pair sum.
+  template <typename Real>
+  Real gradient_factor_unchecked(Real r) const {
+    const Real s = std::max(Real(1) - Real(0.5) * r * Real(inverse_smoothing_length), Real(0));
+    return Real(gradient_normalisation) * s * s * s;
   }
 
   Vec<Dim> gradient(const Vec<Dim>& x_ab, double r) const { return gradient_factor(r) * x_ab; }

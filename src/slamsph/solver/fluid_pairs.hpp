@@ -9,24 +9,35 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 namespace slamsph {
 
-/// Candidates per SIMD group (a multiple of every vector width in use). Each lane keeps its own
-/// partial sums, added in lane order at the end, so the sum order depends on the particle order
-/// alone: not on threads, instruction set or memory alignment.
-inline constexpr int pair_lanes = 8;
+/// Candidates per SIMD group: one 64-byte vector of the pair arithmetic's type (8 doubles or 16
+/// floats), a multiple of every vector width in use. Each lane keeps its own partial sums, added
+/// in lane order at the end, so the sum order depends on the particle order alone: not on
+/// threads, instruction set or memory alignment.
+template <typename Real>
+inline constexpr int pair_lanes_of = static_cast<int>(64 / sizeof(Real));
+inline constexpr int pair_lanes = pair_lanes_of<double>;
 
-/// What the pair sum reads of every fluid particle, as structure-of-arrays pointers.
-template <int Dim>
+/// A velocity as the pair sum reads it: Vec<Dim> in double precision, Dim floats in single.
+template <int Dim, typename Real>
+using PairVelocity =
+    std::conditional_t<std::is_same_v<Real, double>, Vec<Dim>, std::array<Real, Dim>>;
+
+/// What the pair sum reads of every fluid particle, as structure-of-arrays pointers. Real is the
+/// type of the pair arithmetic (docs/method.md C25): double, or float with the positions (and so
+/// x_ab) still in double.
+template <int Dim, typename Real = double>
 struct FluidPairFields {
   const Vec<Dim>* position = nullptr;
-  const Vec<Dim>* velocity = nullptr; // v*, the predicted velocity
-  const double* density = nullptr;    // rho^{n+1/2}
-  const double* inverse_density = nullptr;
-  const double* pressure = nullptr;
-  const double* alpha = nullptr;
-  const double* phase_index = nullptr; // the phase as a double: one lane width in the loop
+  const PairVelocity<Dim, Real>* velocity = nullptr; // v*, the predicted velocity
+  const Real* density = nullptr;                     // rho^{n+1/2}
+  const Real* inverse_density = nullptr;
+  const Real* pressure = nullptr;
+  const Real* alpha = nullptr;
+  const Real* phase_index = nullptr; // the phase as a Real: one lane width in the loop
   std::size_t count = 0;
 };
 
@@ -62,8 +73,16 @@ struct FluidPairSums {
 };
 
 /// The sums of particle a over the candidates in `ranges` (which may include a itself and
-/// particles beyond the support: both add exactly zero).
+/// particles beyond the support: both add exactly zero), in double-precision arithmetic.
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
+                                 const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                                 const FluidPairParticle<2>& particle, const CandidateRange* ranges,
+                                 int range_count);
+
+/// The same in single-precision arithmetic: x_ab is formed in double and rounded to float, and
+/// the lanes' partial sums are added in a fixed pairwise tree, then returned in double
+/// (docs/method.md C25).
+FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count);

@@ -15,6 +15,7 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.alpha = c.alpha;
   s.epsilon = c.epsilon;
   s.viscosity_approaching_only = c.viscosity == "approaching";
+  s.single_precision_pairs = c.pair_precision == "float";
   s.air_wall_viscosity = c.air_wall_viscosity;
   s.water_wall_viscosity = c.water_wall_viscosity;
   s.boundary = {c.boundary_coefficient, c.smoothing_length(), c.r_min_over_h * c.smoothing_length(),
@@ -191,6 +192,23 @@ void Solver<Dim>::compute_pressure() {
     inverse_density_[a] = 1.0 / f.density_mid[a];
     phase_index_[a] = static_cast<double>(f.phase[a]);
   }
+  if (!settings_.single_precision_pairs) return;
+  auto& single = single_;
+  single.velocity.resize(n);
+  for (auto* field : {&single.density, &single.inverse_density, &single.pressure, &single.alpha,
+                      &single.phase_index})
+    field->resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    for (int d = 0; d < Dim; ++d)
+      single.velocity[a][static_cast<std::size_t>(d)] =
+          static_cast<float>(f.velocity_predicted[a][d]);
+    single.density[a] = static_cast<float>(f.density_mid[a]);
+    single.inverse_density[a] = static_cast<float>(inverse_density_[a]);
+    single.pressure[a] = static_cast<float>(f.pressure[a]);
+    single.alpha[a] = static_cast<float>(f.alpha[a]);
+    single.phase_index[a] = static_cast<float>(f.phase[a]);
+  }
 }
 
 // Step 2: F^{n+1/2} and D^{n+1/2} of every fluid particle, gathered over its neighbours
@@ -236,6 +254,18 @@ void Solver<Dim>::compute_fluid_rates() {
   fields.alpha = f.alpha.data();
   fields.phase_index = phase_index_.data();
   fields.count = n;
+  FluidPairFields<Dim, float> single_fields;
+  const bool single_precision = settings_.single_precision_pairs;
+  if (single_precision) {
+    single_fields.position = f.position.data();
+    single_fields.velocity = single_.velocity.data();
+    single_fields.density = single_.density.data();
+    single_fields.inverse_density = single_.inverse_density.data();
+    single_fields.pressure = single_.pressure.data();
+    single_fields.alpha = single_.alpha.data();
+    single_fields.phase_index = single_.phase_index.data();
+    single_fields.count = n;
+  }
   solid_acceleration_.resize(n);
   const auto& kernel = kernel_;
   const auto& boundary = settings_.boundary;
@@ -265,9 +295,12 @@ void Solver<Dim>::compute_fluid_rates() {
     fluid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
       ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
     });
+    const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
     const FluidPairSums<Dim> pair_sums =
-        sum_fluid_pairs(fields, pair_constants[static_cast<std::size_t>(phase_a)], kernel, particle,
-                        ranges.data(), range_count);
+        single_precision
+            ? sum_fluid_pairs(single_fields, constants, kernel, particle, ranges.data(),
+                              range_count)
+            : sum_fluid_pairs(fields, constants, kernel, particle, ranges.data(), range_count);
 
     Vec<Dim> solid_acceleration{};
     solid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {

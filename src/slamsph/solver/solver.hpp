@@ -8,10 +8,12 @@
 #include "slamsph/physics/kernel.hpp"
 #include "slamsph/scene/scene.hpp"
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace slamsph {
 
@@ -27,8 +29,9 @@ struct SolverSettings {
   double alpha = 0.5;
   double epsilon = 0.08;
   bool viscosity_approaching_only = false;
-  bool air_wall_viscosity = true;   // boundary viscosity on air particles (false: free slip)
-  bool water_wall_viscosity = true; // boundary viscosity on water particles (false: free slip)
+  bool single_precision_pairs = false; // the fluid pair sum in float (docs/method.md C25)
+  bool air_wall_viscosity = true;      // boundary viscosity on air particles (false: free slip)
+  bool water_wall_viscosity = true;    // boundary viscosity on water particles (false: free slip)
   BoundaryTermConstants boundary{};
   Vec<Dim> gravity{};
   double cfl = 0.5;
@@ -130,6 +133,12 @@ private:
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle, set with the pressure
   std::vector<double>
       phase_index_; // the phase as a double, so the SIMD pair loop has one lane width
+  // What the single-precision pair sum reads, rounded to float with the pressure each step
+  // (filled only with physics.pair_precision = "float")
+  struct SinglePrecisionFields {
+    std::vector<std::array<float, Dim>> velocity;
+    std::vector<float> density, inverse_density, pressure, alpha, phase_index;
+  } single_;
   std::vector<Vec<Dim>> solid_acceleration_; // part of F^{n+1/2} from solid particles, per fluid
   double boundary_work_ = 0.0;
   std::vector<double> work_per_block_; // the kick's partial sums of the fluid-solid power
