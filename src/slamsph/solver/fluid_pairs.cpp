@@ -146,6 +146,19 @@ sum_fluid_pairs_of(const FluidPairFields<Dim, Real>& fields, const FluidPairCons
   return sums;
 }
 
+// The sum for one arithmetic type, with the viscosity switch of the case taken out of the loop.
+template <typename Real>
+[[gnu::always_inline]] inline FluidPairSums<2>
+sum_fluid_pairs_as(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
+                   const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
+                   const CandidateRange* ranges, int range_count) {
+  return constants.approaching_only
+             ? sum_fluid_pairs_of<2, Real, true>(fields, constants, kernel, particle, ranges,
+                                                 range_count)
+             : sum_fluid_pairs_of<2, Real, false>(fields, constants, kernel, particle, ranges,
+                                                  range_count);
+}
+
 } // namespace
 
 SLAMSPH_PAIR_CLONES
@@ -153,11 +166,7 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count) {
-  if (constants.approaching_only)
-    return sum_fluid_pairs_of<2, double, true>(fields, constants, kernel, particle, ranges,
-                                               range_count);
-  return sum_fluid_pairs_of<2, double, false>(fields, constants, kernel, particle, ranges,
-                                              range_count);
+  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count);
 }
 
 SLAMSPH_PAIR_CLONES
@@ -165,11 +174,7 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count) {
-  if (constants.approaching_only)
-    return sum_fluid_pairs_of<2, float, true>(fields, constants, kernel, particle, ranges,
-                                              range_count);
-  return sum_fluid_pairs_of<2, float, false>(fields, constants, kernel, particle, ranges,
-                                             range_count);
+  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count);
 }
 
 } // namespace slamsph
