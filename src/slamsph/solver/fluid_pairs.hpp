@@ -15,11 +15,10 @@ namespace slamsph {
 
 /// Candidates per SIMD group: one 64-byte vector of the pair arithmetic's type (8 doubles or 16
 /// floats), a multiple of every vector width in use. Each lane keeps its own partial sums, added
-/// in lane order at the end, so the sum order depends on the particle order alone: not on
-/// threads, instruction set or memory alignment.
+/// in a fixed order at the end (lane order in double, a pairwise tree in float), so the sum order
+/// depends on the particle order alone: not on threads, instruction set or memory alignment.
 template <typename Real>
 inline constexpr int pair_lanes_of = static_cast<int>(64 / sizeof(Real));
-inline constexpr int pair_lanes = pair_lanes_of<double>;
 
 /// A velocity as the pair sum reads it: Vec<Dim> in double precision, Dim floats in single.
 template <int Dim, typename Real>
