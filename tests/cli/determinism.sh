@@ -1,24 +1,31 @@
 #!/usr/bin/env bash
 # The same case for a few hundred steps with 1 and 2 threads gives byte-identical timeseries.csv,
-# with the pair sum in double and in float (physics.pair_precision, docs/method.md C25).
+# with the pair sum in double and in float (physics.pair_precision, docs/method.md C25), gathered
+# and symmetric (physics.pair_sum, C26).
 set -eu
 slamsph=$1 case_file=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 common=(--set resolution.dp=0.02 --set time.settle=0.004 --set time.end=0.012
         --set plate.drop_height=0.005 --set physics.water_sound_speed=14 --set output.interval=1e-4 --set output.snapshot_interval=0 --quiet)
-for precision in double float; do
-  for threads in 1 2; do
-    "$slamsph" run "$case_file" --threads $threads --out "$work/$precision-t$threads" "${common[@]}" \
-      --set physics.pair_precision=$precision
+for pair_sum in gather symmetric; do
+  for precision in double float; do
+    mode=$precision-$pair_sum
+    for threads in 1 2; do
+      "$slamsph" run "$case_file" --threads $threads --out "$work/$mode-t$threads" "${common[@]}" \
+        --set physics.pair_precision=$precision --set physics.pair_sum=$pair_sum
+    done
+    steps=$(grep -o '"steps": [0-9]*' "$work/$mode-t1/summary.json")
+    rows=$(($(wc -l < "$work/$mode-t1/timeseries.csv") - 1))
+    echo "$mode: $steps, $rows rows"
+    [ "$rows" -gt 100 ]
+    cmp "$work/$mode-t1/timeseries.csv" "$work/$mode-t2/timeseries.csv"
+    echo "$mode: byte-identical with 1 and 2 threads"
   done
-  steps=$(grep -o '"steps": [0-9]*' "$work/$precision-t1/summary.json")
-  rows=$(($(wc -l < "$work/$precision-t1/timeseries.csv") - 1))
-  echo "$precision: $steps, $rows rows"
-  [ "$rows" -gt 100 ]
-  cmp "$work/$precision-t1/timeseries.csv" "$work/$precision-t2/timeseries.csv"
-  echo "$precision: byte-identical with 1 and 2 threads"
 done
-# the two precisions are different computations: identical files would mean the option is ignored
-if cmp -s "$work/double-t1/timeseries.csv" "$work/float-t1/timeseries.csv"; then
-  echo "the float pair sum gave the same bits as the double one"; exit 1
-fi
+# different computations: identical files would mean an option is ignored
+for pair in "double-gather float-gather" "double-gather double-symmetric" "float-gather float-symmetric"; do
+  set -- $pair
+  if cmp -s "$work/$1-t1/timeseries.csv" "$work/$2-t1/timeseries.csv"; then
+    echo "$1 and $2 gave the same bits"; exit 1
+  fi
+done

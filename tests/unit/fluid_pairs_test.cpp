@@ -7,9 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 using namespace slamsph;
@@ -65,6 +67,12 @@ struct Reference {
   double density_rate = 0.0;
   Vec<2> acceleration_scale; // sum of |terms|, the size of the rounding the sum can carry
   double density_rate_scale = 0.0;
+  // The same with the magnitudes taken before the cancellations inside each term (in v_ab . x_ab,
+  // in P_a + P_b, and in s = 1 - q/2 of the kernel near the edge of its support, whose rounding
+  // moves s^3 by 3 (q/2) / s roundings): the size of the rounding a sum from rounded inputs can
+  // carry.
+  Vec<2> acceleration_operand_scale;
+  double density_rate_operand_scale = 0.0;
 };
 
 // Paper eqs. 1 and 3 with eqs. 4-8, term by term, over the neighbours inside the support.
@@ -89,6 +97,14 @@ Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<Candida
           continuity_term(rho_a, particle_mass[phase_b] / rho_b, dot(v_ab, grad_w));
       sum.density_rate += continuity;
       sum.density_rate_scale += std::abs(continuity);
+      const double q = r / h, edge = 1.0 - 0.5 * q;
+      const double kernel_condition = 1.0 + 1.5 * q / edge;
+      const double v_dot_x_operands =
+          std::abs(v_ab[0] * x_ab[0]) + std::abs(v_ab[1] * x_ab[1]); // |v_ab . x_ab| at most
+      sum.density_rate_operand_scale +=
+          kernel_condition *
+          std::abs(continuity_term(rho_a, particle_mass[phase_b] / rho_b,
+                                   kernel.gradient_factor(r) * v_dot_x_operands));
       const double pressure_a = c.pressure[a] + background_pressure;
       const double pressure_b = c.pressure[b] + background_pressure;
       const double pressure = (pressure_a + pressure_b) / (rho_a * rho_b);
@@ -101,10 +117,21 @@ Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<Candida
                                  : unlike_phase_viscosity_ratio(nu_a, nu_b, rho_a, rho_b);
         bracket += viscosity_term(ratio, dot(v_ab, x_ab), std::max(r, 0.1 * h), 8.0 / h);
       }
+      const double bracket_operands =
+          (std::abs(pressure_a) + std::abs(pressure_b)) / (rho_a * rho_b) * (1.0 + interface) +
+          std::abs(viscosity_term(
+              phase_a == phase_b
+                  ? like_phase_viscosity_ratio(nu_a, c.alpha[b] * h * sound_speed[phase_b] / 8.0,
+                                               rho_a, rho_b)
+                  : unlike_phase_viscosity_ratio(nu_a, c.alpha[b] * h * sound_speed[phase_b] / 8.0,
+                                                 rho_a, rho_b),
+              v_dot_x_operands, std::max(r, 0.1 * h), 8.0 / h));
       for (int d = 0; d < 2; ++d) {
         const double term = -particle_mass[phase_b] * bracket * grad_w[d];
         sum.acceleration[d] += term;
         sum.acceleration_scale[d] += std::abs(term);
+        sum.acceleration_operand_scale[d] +=
+            kernel_condition * std::abs(particle_mass[phase_b] * bracket_operands * grad_w[d]);
       }
     }
   return sum;
@@ -239,4 +266,103 @@ TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {
     EXPECT_EQ(near_sums.density_rate, all_sums.density_rate);
     EXPECT_EQ(near_sums.acceleration, all_sums.acceleration);
   }
+}
+
+namespace {
+
+// The cloud with every field but the positions rounded to float and back.
+Cloud rounded_to_float(const Cloud& c) {
+  Cloud rounded = c;
+  const auto round = [](double value) { return double(static_cast<float>(value)); };
+  for (std::size_t i = 0; i < c.position.size(); ++i) {
+    for (int d = 0; d < 2; ++d)
+      rounded.velocity[i][d] = round(c.velocity[i][d]);
+    rounded.density[i] = round(c.density[i]);
+    rounded.inverse_density[i] = round(c.inverse_density[i]);
+    rounded.pressure[i] = round(c.pressure[i]);
+    rounded.alpha[i] = round(c.alpha[i]);
+  }
+  return rounded;
+}
+
+// The symmetric form (docs/method.md C26) over a whole cloud: each a takes the candidates after
+// it, split into two ranges, and the totals of every particle are compared with its own gathered
+// term-by-term sum over the whole cloud. write_everywhere false makes every partial group add b's
+// terms lane by lane, true lets them all add in place.
+template <typename Real>
+void expect_symmetric_sums_match(const Cloud& cloud, bool approaching_only, bool write_everywhere,
+                                 double background_pressure = 0.0) {
+  // In float the fields are those of the cloud rounded to float, and so is the reference: the
+  // rounding of the inputs alone can move a term with cancelling pressures (P_a close to -P_b)
+  // far more than its share of the sum of |terms|.
+  const Cloud c = std::is_same_v<Real, float> ? rounded_to_float(cloud) : cloud;
+  const std::size_t n = c.position.size();
+  const SingleCloud single(c);
+  FluidPairFields<2, Real> fields;
+  if constexpr (std::is_same_v<Real, float>)
+    fields = {c.position.data(),         single.velocity.data(),
+              single.density.data(),     single.inverse_density.data(),
+              single.pressure.data(),    single.alpha.data(),
+              single.phase_index.data(), n};
+  else
+    fields = {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
+              c.pressure.data(), c.alpha.data(),    c.phase_index.data(), n};
+  std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
+  std::vector<Real> density_rate(n);
+  FluidPairAccumulators<2, Real> accumulators{{acceleration[0].data(), acceleration[1].data()},
+                                              density_rate.data(),
+                                              0,
+                                              write_everywhere ? n : 0};
+  const WendlandC2<2> kernel(h);
+  for (std::size_t a = 0; a < n; ++a) {
+    const int phase_a = static_cast<int>(c.phase_index[a]);
+    const FluidPairParticle<2> particle{
+        c.position[a],        c.velocity[a], c.density[a],
+        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
+        c.phase_index[a]};
+    const auto split = static_cast<std::uint32_t>((a + 1 + n) / 2 + a % 3);
+    const std::uint32_t middle = std::min<std::uint32_t>(split, static_cast<std::uint32_t>(n));
+    const std::vector<CandidateRange> ranges{{static_cast<std::uint32_t>(a + 1), middle},
+                                             {middle, static_cast<std::uint32_t>(n)}};
+    add_fluid_pairs_symmetric(fields, constants_for(phase_a, approaching_only, background_pressure),
+                              kernel, particle, a, ranges.data(), 2, accumulators);
+  }
+  // Double: a few roundings per term, as in the gathered sum, of the sum of |terms|. Float: about
+  // 20 roundings of 6e-8 per term (see expect_sums_match) and one per addition to the running
+  // total of b, which takes up to n terms one by one, of the sum of the terms' operands.
+  constexpr bool single_precision = std::is_same_v<Real, float>;
+  const double tolerance = single_precision ? (20.0 + double(n)) * 6e-8 : 1e-13;
+  const std::vector<CandidateRange> everything{{0, static_cast<std::uint32_t>(n)}};
+  for (std::size_t a = 0; a < n; ++a) {
+    const Reference expected =
+        reference_sum(c, a, everything, approaching_only, background_pressure);
+    const double density_rate_scale =
+        single_precision ? expected.density_rate_operand_scale : expected.density_rate_scale;
+    EXPECT_NEAR(density_rate[a], expected.density_rate, tolerance * density_rate_scale)
+        << "particle " << a;
+    for (int d = 0; d < 2; ++d) {
+      const double acceleration_scale = single_precision ? expected.acceleration_operand_scale[d]
+                                                         : expected.acceleration_scale[d];
+      EXPECT_NEAR(acceleration[static_cast<std::size_t>(d)][a], expected.acceleration[d],
+                  tolerance * acceleration_scale)
+          << "particle " << a << ", component " << d;
+    }
+  }
+}
+
+} // namespace
+
+TEST(FluidPairs, SymmetricSumGivesEveryParticleItsTermByTermSum) {
+  // ranges of every length from 0 to n - 1 and partial groups at every offset, in both lane widths
+  const Cloud c = make_cloud(61, 23);
+  for (const bool approaching_only : {false, true})
+    for (const bool write_everywhere : {false, true}) {
+      expect_symmetric_sums_match<double>(c, approaching_only, write_everywhere);
+      expect_symmetric_sums_match<float>(c, approaching_only, write_everywhere);
+    }
+  expect_symmetric_sums_match<double>(c, false, true, 2.0e3);
+  expect_symmetric_sums_match<float>(c, false, false, 2.0e3);
+  const Cloud small = make_cloud(7, 29); // fewer particles than lanes
+  expect_symmetric_sums_match<double>(small, false, true);
+  expect_symmetric_sums_match<float>(small, true, false);
 }

@@ -122,6 +122,13 @@ const std::vector<KeySpec>& schema_table() {
        "every state kept in double; twice the SIMD lanes) (docs/method.md C25).",
        nullptr,
        {"double", "float"}},
+      {"physics.pair_sum",
+       &Case::pair_sum,
+       "-",
+       "Evaluation of the fluid-fluid pairs: gather (each pair from both particles) or symmetric "
+       "(each pair once, with equal and opposite terms; half the pair work) (docs/method.md C26).",
+       nullptr,
+       {"gather", "symmetric"}},
       {"physics.air_wall_viscosity", &Case::air_wall_viscosity, "-",
        "Boundary viscosity (method.md §1.7) on air particles; false: air slips freely along "
        "solids (the boundary force still holds it off), water keeps its boundary viscosity "

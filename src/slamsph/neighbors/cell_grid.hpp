@@ -103,6 +103,33 @@ public:
     }
   }
 
+  /// Rows of cells along the last axis (2D: the y rows of the symmetric pair sum).
+  int row_count() const {
+    return counts_[Dim - 1];
+  }
+  /// The first particle of cell row `row` (2D), for 0 <= row <= row_count(): row r holds the
+  /// particles [row_begin(r), row_begin(r + 1)).
+  std::uint32_t row_begin(int row) const {
+    static_assert(Dim == 2, "cell rows are the 2D pair sum's bands");
+    return cell_start_[static_cast<std::size_t>(row) * static_cast<std::size_t>(counts_[0])];
+  }
+
+  /// The half stencil of particle `a` at x (2D): visit(begin, end) for the particles after a in
+  /// the 3 cells of its own row, and for all those in the 3 cells of the row above. Every pair of
+  /// particles within one cell edge is visited exactly once, from its lower index.
+  template <class Visit>
+  void for_each_forward_range(const Vec<Dim>& x, std::uint32_t a, Visit&& visit) const {
+    static_assert(Dim == 2, "the half stencil is written for 2D");
+    const std::array<int, Dim> centre = cell_coordinates(x);
+    const int x_low = std::max(centre[0] - 1, 0);
+    const int x_high = std::min(centre[0] + 1, counts_[0] - 1);
+    const std::uint32_t own_end = cell_start_[linear_index({x_high, centre[1]}) + 1];
+    if (a + 1 < own_end) visit(a + 1, own_end);
+    if (centre[1] + 1 < counts_[1])
+      visit(cell_start_[linear_index({x_low, centre[1] + 1})],
+            cell_start_[linear_index({x_high, centre[1] + 1}) + 1]);
+  }
+
   std::size_t cell_count() const {
     return cell_count_total_;
   }

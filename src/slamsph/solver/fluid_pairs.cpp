@@ -21,11 +21,20 @@
 namespace slamsph {
 namespace {
 
-template <int Dim, typename Real, bool ApproachingOnly>
+// Where a group's terms of the other particle b go (the symmetric form only).
+enum class Reactions { none, to_accumulators, to_lanes };
+template <Reactions where>
+using ReactionsTo = std::integral_constant<Reactions, where>;
+
+// The pair sum of particle a. Gather form (Symmetric false): a's terms (paper eqs. 1, 3-8) over
+// every candidate, returned. Symmetric form (docs/method.md C26): every candidate has an index
+// above a, and b's terms, equal and opposite, are added to `accumulators` with a's.
+template <int Dim, typename Real, bool ApproachingOnly, bool Symmetric>
 [[gnu::always_inline]] inline FluidPairSums<Dim>
-sum_fluid_pairs_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConstants& constants,
-                   const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
-                   const CandidateRange* ranges, int range_count) {
+fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConstants& constants,
+                  const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
+                  const CandidateRange* ranges, int range_count, std::size_t a = 0,
+                  const FluidPairAccumulators<Dim, Real>* accumulators = nullptr) {
   constexpr int lanes = pair_lanes_of<Real>;
   const Vec<Dim>* position = fields.position;
   const PairVelocity<Dim, Real>* velocity = fields.velocity;
@@ -52,11 +61,25 @@ sum_fluid_pairs_of(const FluidPairFields<Dim, Real>& fields, const FluidPairCons
   const Real unlike_interface_coefficient = Real(constants.unlike_interface_coefficient);
   const Real r_min = Real(constants.r_min);
   const Real eight_over_h = Real(constants.eight_over_smoothing_length);
+  // the symmetric form: m_a, m_a / rho_a, and where b's terms go
+  const Real mass_a = own_mass;
+  const Real volume_a = own_mass * inverse_rho_a;
+  std::array<Real*, Dim> reaction_acceleration{};
+  Real* reaction_density_rate = nullptr;
+  if constexpr (Symmetric) {
+    for (int d = 0; d < Dim; ++d)
+      reaction_acceleration[d] = accumulators->acceleration[d];
+    reaction_density_rate = accumulators->density_rate;
+  }
 
   std::array<std::array<Real, lanes>, Dim> acceleration_lanes{};
   std::array<Real, lanes> density_rate_lanes{};
+  // b's terms of a group, when they cannot be added in place (Reactions::to_lanes)
+  std::array<std::array<Real, lanes>, Dim> reaction_acceleration_lanes;
+  std::array<Real, lanes> reaction_density_rate_lanes;
   // One candidate b in one lane; in_range is 1, or 0 for a lane that only pads a group.
-  const auto add_pair = [&](int lane, std::size_t b, Real in_range) __attribute__((always_inline)) {
+  const auto add_pair = [&](int lane, std::size_t b, Real in_range, auto reactions)
+      __attribute__((always_inline)) {
     // x_ab in double, where it is a small difference of two large numbers, then in Real
     std::array<Real, Dim> x_ab;
     for (int d = 0; d < Dim; ++d)
@@ -92,7 +115,30 @@ sum_fluid_pairs_of(const FluidPairFields<Dim, Real>& fields, const FluidPairCons
     // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
     for (int d = 0; d < Dim; ++d)
       acceleration_lanes[d][lane] -= mass_b * bracket * grad_factor * x_ab[d];
+
+    // b's terms, the same equations seen from b: x_ba = -x_ab, v_ba = -v_ab and grad_b W_ba =
+    // -grad_a W_ab, with the bracket symmetric in a and b
+    if constexpr (decltype(reactions)::value != Reactions::none) {
+      // Continuity (paper eq. 1) of b: rho_b (m_a/rho_a) v_ba . grad_b W_ba
+      const Real density_rate_b = continuity_term(rho_b, volume_a, grad_factor * v_dot_x);
+      // Momentum (paper eq. 3) of b: -m_a [ ... ] grad_b W_ba
+      std::array<Real, Dim> acceleration_b;
+      for (int d = 0; d < Dim; ++d)
+        acceleration_b[d] = mass_a * bracket * grad_factor * x_ab[d];
+      if constexpr (decltype(reactions)::value == Reactions::to_accumulators) {
+        reaction_density_rate[b] += density_rate_b;
+        for (int d = 0; d < Dim; ++d)
+          reaction_acceleration[d][b] += acceleration_b[d];
+      } else {
+        reaction_density_rate_lanes[lane] = density_rate_b;
+        for (int d = 0; d < Dim; ++d)
+          reaction_acceleration_lanes[d][lane] = acceleration_b[d];
+      }
+    }
   };
+  // where b's terms of a group go: nowhere in the gather form; in place in the symmetric one
+  using InPlace = std::conditional_t<Symmetric, ReactionsTo<Reactions::to_accumulators>,
+                                     ReactionsTo<Reactions::none>>;
 
   const std::size_t n = fields.count;
   for (int range = 0; range < range_count; ++range) {
@@ -101,7 +147,7 @@ sum_fluid_pairs_of(const FluidPairFields<Dim, Real>& fields, const FluidPairCons
     for (; first + lanes <= end; first += lanes) {
 #pragma omp simd
       for (int lane = 0; lane < lanes; ++lane)
-        add_pair(lane, first + static_cast<std::size_t>(lane), Real(1));
+        add_pair(lane, first + static_cast<std::size_t>(lane), Real(1), InPlace{});
     }
     if (first == end) continue;
     if (n >= lanes) {
@@ -110,14 +156,31 @@ sum_fluid_pairs_of(const FluidPairFields<Dim, Real>& fields, const FluidPairCons
       const std::size_t group = std::min<std::size_t>(end >= lanes ? end - lanes : 0, n - lanes);
       const int lane_first = static_cast<int>(first - group);
       const int lane_end = static_cast<int>(end - group);
+      // In the symmetric form b's terms are added in place where no other thread may be
+      // writing to the group (the padding lanes add exactly zero), else lane by lane.
+      if (!Symmetric ||
+          (group >= accumulators->write_begin && group + lanes <= accumulators->write_end)) {
 #pragma omp simd
-      for (int lane = 0; lane < lanes; ++lane)
-        add_pair(lane, group + static_cast<std::size_t>(lane),
-                 ((lane >= lane_first) & (lane < lane_end)) ? Real(1) : Real(0));
+        for (int lane = 0; lane < lanes; ++lane)
+          add_pair(lane, group + static_cast<std::size_t>(lane),
+                   ((lane >= lane_first) & (lane < lane_end)) ? Real(1) : Real(0), InPlace{});
+      } else if constexpr (Symmetric) {
+#pragma omp simd
+        for (int lane = 0; lane < lanes; ++lane)
+          add_pair(lane, group + static_cast<std::size_t>(lane),
+                   ((lane >= lane_first) & (lane < lane_end)) ? Real(1) : Real(0),
+                   ReactionsTo<Reactions::to_lanes>{});
+        for (int lane = lane_first; lane < lane_end; ++lane) {
+          const std::size_t b = group + static_cast<std::size_t>(lane);
+          reaction_density_rate[b] += reaction_density_rate_lanes[lane];
+          for (int d = 0; d < Dim; ++d)
+            reaction_acceleration[d][b] += reaction_acceleration_lanes[d][lane];
+        }
+      }
     } else { // fewer fluid particles than lanes: one lane per remaining candidate
       const int remaining = static_cast<int>(end - first);
       for (int lane = 0; lane < remaining; ++lane)
-        add_pair(lane, first + static_cast<std::size_t>(lane), Real(1));
+        add_pair(lane, first + static_cast<std::size_t>(lane), Real(1), InPlace{});
     }
   }
 
@@ -143,6 +206,11 @@ sum_fluid_pairs_of(const FluidPairFields<Dim, Real>& fields, const FluidPairCons
       sums.density_rate += density_rate_lanes[lane];
     }
   }
+  if constexpr (Symmetric) { // a's own terms, once all its pairs are done
+    for (int d = 0; d < Dim; ++d)
+      reaction_acceleration[d][a] += Real(sums.acceleration[d]);
+    reaction_density_rate[a] += Real(sums.density_rate);
+  }
   return sums;
 }
 
@@ -153,10 +221,25 @@ sum_fluid_pairs_as(const FluidPairFields<2, Real>& fields, const FluidPairConsta
                    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
                    const CandidateRange* ranges, int range_count) {
   return constants.approaching_only
-             ? sum_fluid_pairs_of<2, Real, true>(fields, constants, kernel, particle, ranges,
-                                                 range_count)
-             : sum_fluid_pairs_of<2, Real, false>(fields, constants, kernel, particle, ranges,
-                                                  range_count);
+             ? fluid_pair_sum_of<2, Real, true, false>(fields, constants, kernel, particle, ranges,
+                                                       range_count)
+             : fluid_pair_sum_of<2, Real, false, false>(fields, constants, kernel, particle, ranges,
+                                                        range_count);
+}
+
+template <typename Real>
+[[gnu::always_inline]] inline void
+add_fluid_pairs_symmetric_as(const FluidPairFields<2, Real>& fields,
+                             const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                             const FluidPairParticle<2>& particle, std::size_t a,
+                             const CandidateRange* ranges, int range_count,
+                             const FluidPairAccumulators<2, Real>& accumulators) {
+  if (constants.approaching_only)
+    fluid_pair_sum_of<2, Real, true, true>(fields, constants, kernel, particle, ranges, range_count,
+                                           a, &accumulators);
+  else
+    fluid_pair_sum_of<2, Real, false, true>(fields, constants, kernel, particle, ranges,
+                                            range_count, a, &accumulators);
 }
 
 } // namespace
@@ -175,6 +258,26 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count) {
   return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count);
+}
+
+SLAMSPH_PAIR_CLONES
+void add_fluid_pairs_symmetric(const FluidPairFields<2>& fields,
+                               const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                               const FluidPairParticle<2>& particle, std::size_t a,
+                               const CandidateRange* ranges, int range_count,
+                               const FluidPairAccumulators<2, double>& accumulators) {
+  add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
+                               accumulators);
+}
+
+SLAMSPH_PAIR_CLONES
+void add_fluid_pairs_symmetric(const FluidPairFields<2, float>& fields,
+                               const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                               const FluidPairParticle<2>& particle, std::size_t a,
+                               const CandidateRange* ranges, int range_count,
+                               const FluidPairAccumulators<2, float>& accumulators) {
+  add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
+                               accumulators);
 }
 
 } // namespace slamsph

@@ -71,6 +71,17 @@ struct FluidPairSums {
   double density_rate = 0.0; // rho_a sum_b (m_b / rho_b) v_ab . grad_a W_ab (paper eq. 1)
 };
 
+/// Where the symmetric pair sum adds the terms of both particles of each pair: the sums of every
+/// fluid particle as structure-of-arrays, in the pair arithmetic's type, zero before the first
+/// pair. A call may write whole groups of `lanes` particles only inside [write_begin, write_end)
+/// (where no other thread writes meanwhile); outside it, only the particles of its ranges.
+template <int Dim, typename Real>
+struct FluidPairAccumulators {
+  std::array<Real*, Dim> acceleration{};
+  Real* density_rate = nullptr;
+  std::size_t write_begin = 0, write_end = 0;
+};
+
 /// The sums of particle a over the candidates in `ranges` (which may include a itself and
 /// particles beyond the support: both add exactly zero), in double-precision arithmetic.
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
@@ -85,5 +96,20 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count);
+
+/// The symmetric form (docs/method.md C26): every candidate in `ranges` has an index above a, so
+/// each pair is evaluated once, by its lower index. Adds a's terms (paper eqs. 1, 3-8) and, equal
+/// and opposite, b's terms to `accumulators`: b's as each group is done, a's lanes once all its
+/// pairs are done, in the fixed order of the lanes (as in sum_fluid_pairs).
+void add_fluid_pairs_symmetric(const FluidPairFields<2>& fields,
+                               const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                               const FluidPairParticle<2>& particle, std::size_t a,
+                               const CandidateRange* ranges, int range_count,
+                               const FluidPairAccumulators<2, double>& accumulators);
+void add_fluid_pairs_symmetric(const FluidPairFields<2, float>& fields,
+                               const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                               const FluidPairParticle<2>& particle, std::size_t a,
+                               const CandidateRange* ranges, int range_count,
+                               const FluidPairAccumulators<2, float>& accumulators);
 
 } // namespace slamsph

@@ -16,6 +16,7 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.epsilon = c.epsilon;
   s.viscosity_approaching_only = c.viscosity == "approaching";
   s.single_precision_pairs = c.pair_precision == "float";
+  s.symmetric_pairs = c.pair_sum == "symmetric";
   s.air_wall_viscosity = c.air_wall_viscosity;
   s.water_wall_viscosity = c.water_wall_viscosity;
   s.boundary = {c.boundary_coefficient, c.smoothing_length(), c.r_min_over_h * c.smoothing_length(),
@@ -274,6 +275,67 @@ void Solver<Dim>::compute_fluid_rates() {
   const double closest_squared = settings_.min_solid_distance * settings_.min_solid_distance;
   std::size_t first_too_close = n; // lowest index, so the report does not depend on threads
   double closest_r2 = std::numeric_limits<double>::infinity();
+  const auto pair_particle = [&](std::size_t a) {
+    const int phase_a = static_cast<int>(f.phase[a]);
+    return FluidPairParticle<Dim>{f.position[a],    f.velocity_predicted[a],
+                                  f.density_mid[a], inverse_density_[a],
+                                  f.pressure[a],    f.alpha[a] * nu_per_alpha[phase_a],
+                                  phase_index_[a]};
+  };
+
+  // The symmetric form (docs/method.md C26): each pair once, from its lower index, with the terms
+  // of both particles added to per-particle totals. The cell rows are taken in two passes, even
+  // rows then odd: a row writes only to itself and the row above, so the rows of one pass never
+  // write to the same particle, and every total is added up in an order fixed by the particle
+  // order alone (the row below's pass, its own row's particles in index order), whatever the
+  // threads.
+  const auto add_symmetric_pair_sums = [&](const auto& pair_fields, auto& totals) {
+    using Real = std::remove_cv_t<std::remove_reference_t<decltype(*pair_fields.density)>>;
+    for (auto& component : totals.acceleration)
+      component.assign(n, Real(0));
+    totals.density_rate.assign(n, Real(0));
+    FluidPairAccumulators<Dim, Real> accumulators;
+    for (int d = 0; d < Dim; ++d)
+      accumulators.acceleration[static_cast<std::size_t>(d)] =
+          totals.acceleration[static_cast<std::size_t>(d)].data();
+    accumulators.density_rate = totals.density_rate.data();
+    const int rows = fluid_grid_.row_count();
+#pragma omp parallel
+    for (int parity = 0; parity < 2; ++parity) {
+#pragma omp for schedule(dynamic)
+      for (int row = parity; row < rows; row += 2) {
+        FluidPairAccumulators<Dim, Real> row_accumulators = accumulators;
+        row_accumulators.write_begin = fluid_grid_.row_begin(row);
+        row_accumulators.write_end = fluid_grid_.row_begin(std::min(row + 2, rows));
+        const std::uint32_t row_end = fluid_grid_.row_begin(row + 1);
+        for (std::uint32_t a = fluid_grid_.row_begin(row); a < row_end; ++a) {
+          std::array<CandidateRange, 2> ranges;
+          int range_count = 0;
+          fluid_grid_.for_each_forward_range(
+              f.position[a], a, [&](std::uint32_t begin, std::uint32_t end) {
+                ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+              });
+          add_fluid_pairs_symmetric(
+              pair_fields, pair_constants[static_cast<std::size_t>(f.phase[a])], kernel,
+              pair_particle(a), a, ranges.data(), range_count, row_accumulators);
+        }
+      }
+    }
+  };
+  const bool symmetric = settings_.symmetric_pairs;
+  if (symmetric) {
+    if (single_precision)
+      add_symmetric_pair_sums(single_fields, symmetric_float_);
+    else
+      add_symmetric_pair_sums(fields, symmetric_double_);
+  }
+  const auto symmetric_sums = [&](const auto& totals, std::size_t a) {
+    FluidPairSums<Dim> sums;
+    for (int d = 0; d < Dim; ++d)
+      sums.acceleration[d] = double(totals.acceleration[static_cast<std::size_t>(d)][a]);
+    sums.density_rate = double(totals.density_rate[a]);
+    return sums;
+  };
 
 #pragma omp parallel for schedule(static) reduction(min : first_too_close, closest_r2)
   for (std::size_t a = 0; a < n; ++a) {
@@ -283,24 +345,23 @@ void Solver<Dim>::compute_fluid_rates() {
     const int phase_a = static_cast<int>(f.phase[a]);
     const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
 
-    const FluidPairParticle<Dim> particle{x_a,
-                                          v_a,
-                                          rho_a,
-                                          inverse_density_[a],
-                                          f.pressure[a],
-                                          f.alpha[a] * nu_per_alpha[phase_a],
-                                          phase_index_[a]};
-    std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges;
-    int range_count = 0;
-    fluid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
-      ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
-    });
-    const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
-    const FluidPairSums<Dim> pair_sums =
-        single_precision
-            ? sum_fluid_pairs(single_fields, constants, kernel, particle, ranges.data(),
-                              range_count)
-            : sum_fluid_pairs(fields, constants, kernel, particle, ranges.data(), range_count);
+    FluidPairSums<Dim> pair_sums;
+    if (symmetric) {
+      pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
+                                   : symmetric_sums(symmetric_double_, a);
+    } else {
+      std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges;
+      int range_count = 0;
+      fluid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
+        ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+      });
+      const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
+      const FluidPairParticle<Dim> particle = pair_particle(a);
+      pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel, particle,
+                                                     ranges.data(), range_count)
+                                   : sum_fluid_pairs(fields, constants, kernel, particle,
+                                                     ranges.data(), range_count);
+    }
 
     Vec<Dim> solid_acceleration{};
     solid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {

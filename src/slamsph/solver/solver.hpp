@@ -30,6 +30,7 @@ struct SolverSettings {
   double epsilon = 0.08;
   bool viscosity_approaching_only = false;
   bool single_precision_pairs = false; // the fluid pair sum in float (docs/method.md C25)
+  bool symmetric_pairs = false;        // each fluid pair evaluated once (docs/method.md C26)
   bool air_wall_viscosity = true;      // boundary viscosity on air particles (false: free slip)
   bool water_wall_viscosity = true;    // boundary viscosity on water particles (false: free slip)
   BoundaryTermConstants boundary{};
@@ -139,6 +140,15 @@ private:
     std::vector<std::array<float, Dim>> velocity;
     std::vector<float> density, inverse_density, pressure, alpha, phase_index;
   } single_;
+  // The symmetric pair sum's totals per fluid particle (physics.pair_sum = "symmetric"), in the
+  // pair arithmetic's type: the accumulators of add_fluid_pairs_symmetric
+  template <typename Real>
+  struct SymmetricPairSums {
+    std::array<std::vector<Real>, Dim> acceleration;
+    std::vector<Real> density_rate;
+  };
+  SymmetricPairSums<double> symmetric_double_;
+  SymmetricPairSums<float> symmetric_float_;
   std::vector<Vec<Dim>> solid_acceleration_; // part of F^{n+1/2} from solid particles, per fluid
   double boundary_work_ = 0.0;
   std::vector<double> work_per_block_; // the kick's partial sums of the fluid-solid power
