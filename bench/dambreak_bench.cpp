@@ -6,7 +6,7 @@
 //   bench_dambreak [--only dambreak|p45] [--repeats N] [--scale S]   (S scales the step counts)
 //   bench_dambreak --sizes [--repeats N]   the dam break at ~10 k, 49 k, 195 k, 1 M and 2 M
 //   --set key=value (repeatable) adds a case override to every run, e.g.
-//   --set physics.pair_precision=float
+//   --set physics.pair_precision=float --set physics.pair_sum=symmetric
 #include "slamsph/case/case.hpp"
 #include "slamsph/solver/solver.hpp"
 
@@ -162,14 +162,15 @@ int main(int argc, char** argv) {
         fluid_rates.push_back(fluid_rate);
         pair_rates.push_back(pair_rate);
         std::printf(
-            "{\"case\": \"%s\", \"dp\": %g, \"pair_precision\": \"%s\", \"threads\": %d, "
+            "{\"case\": \"%s\", \"dp\": %g, \"pair_precision\": \"%s\", \"pair_sum\": \"%s\", "
+            "\"threads\": %d, "
             "\"fluid_particles\": %zu, "
             "\"particles\": %zu, \"steps\": %d, \"wall_seconds\": %.3f, "
             "\"fluid_particle_steps_per_second\": %.4g, \"pair_interactions_per_second\": %.4g, "
             "\"mean_fluid_neighbours\": %.2f, \"mean_solid_neighbours_of_fluid\": %.2f, "
             "\"bytes_per_particle\": %.1f}\n",
-            bench.label.c_str(), c.dp, c.pair_precision.c_str(), omp_get_max_threads(), fluid,
-            total, steps, seconds, fluid_rate, pair_rate,
+            bench.label.c_str(), c.dp, c.pair_precision.c_str(), c.pair_sum.c_str(),
+            omp_get_max_threads(), fluid, total, steps, seconds, fluid_rate, pair_rate,
             pairs.fluid_fluid / static_cast<double>(fluid),
             pairs.fluid_solid / static_cast<double>(fluid),
             peak_rss_bytes() / static_cast<double>(total));
