@@ -115,8 +115,9 @@ public:
   }
 
   /// The half stencil of particle `a` at x (2D): visit(begin, end) for the particles after a in
-  /// the 3 cells of its own row, and for all those in the 3 cells of the row above. Every pair of
-  /// particles within one cell edge is visited exactly once, from its lower index.
+  /// the 3 cells of its own row, and for all those in the 3 cells of the row above (each range
+  /// only if it is not empty). Every pair of particles within one cell edge is visited exactly
+  /// once, from its lower index.
   template <class Visit>
   void for_each_forward_range(const Vec<Dim>& x, std::uint32_t a, Visit&& visit) const {
     static_assert(Dim == 2, "the half stencil is written for 2D");
@@ -125,9 +126,11 @@ public:
     const int x_high = std::min(centre[0] + 1, counts_[0] - 1);
     const std::uint32_t own_end = cell_start_[linear_index({x_high, centre[1]}) + 1];
     if (a + 1 < own_end) visit(a + 1, own_end);
-    if (centre[1] + 1 < counts_[1])
-      visit(cell_start_[linear_index({x_low, centre[1] + 1})],
-            cell_start_[linear_index({x_high, centre[1] + 1}) + 1]);
+    if (centre[1] + 1 < counts_[1]) {
+      const std::uint32_t above_begin = cell_start_[linear_index({x_low, centre[1] + 1})];
+      const std::uint32_t above_end = cell_start_[linear_index({x_high, centre[1] + 1}) + 1];
+      if (above_begin < above_end) visit(above_begin, above_end);
+    }
   }
 
   std::size_t cell_count() const {

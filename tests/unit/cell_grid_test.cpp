@@ -1,0 +1,116 @@
+// CellGrid (neighbors/cell_grid.hpp): the stencil ranges of the gather pair sum hold every
+// neighbour within 2h once, and the half stencil of the symmetric pair sum (docs/method.md C26)
+// visits every pair within 2h exactly once, from its lower index.
+#include "slamsph/neighbors/cell_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+using namespace slamsph;
+
+namespace {
+
+constexpr double support = 0.02; // 2h
+
+// Particles scattered over a 0.3 m x 0.2 m domain, with a cluster in one corner and an empty
+// band, so that cells and rows of very different fill and the domain's edges all occur; sorted
+// by cell, as the solver sorts them.
+struct SortedCloud {
+  CellGrid<2> grid;
+  std::vector<Vec<2>> position;
+};
+
+SortedCloud make_sorted_cloud(unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec<2>> scattered;
+  for (int i = 0; i < 1500; ++i) {
+    const double y = 0.2 * unit(random);
+    if (y > 0.08 && y < 0.12) continue; // the empty band: rows without particles
+    scattered.push_back({{0.3 * unit(random), y}});
+  }
+  for (int i = 0; i < 300; ++i)
+    scattered.push_back(
+        {{0.299 * (1.0 - 0.05 * unit(random)), 0.199 * (1.0 - 0.05 * unit(random))}});
+  SortedCloud cloud{CellGrid<2>({{0.0, 0.0}}, {{0.3, 0.2}}, support), {}};
+  std::vector<std::uint32_t> order;
+  cloud.grid.sort(scattered, order);
+  for (const std::uint32_t old : order)
+    cloud.position.push_back(scattered[old]);
+  return cloud;
+}
+
+bool within_support(const Vec<2>& a, const Vec<2>& b) {
+  const Vec<2> x = a - b;
+  return dot(x, x) < support * support;
+}
+
+} // namespace
+
+TEST(CellGrid, StencilRangesHoldEveryNeighbourOnce) {
+  const SortedCloud cloud = make_sorted_cloud(3);
+  const std::size_t n = cloud.position.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    std::vector<int> seen(n, 0);
+    cloud.grid.for_each_neighbour_range(cloud.position[a],
+                                        [&](std::uint32_t begin, std::uint32_t end) {
+                                          for (std::uint32_t b = begin; b < end; ++b)
+                                            ++seen[b];
+                                        });
+    for (std::size_t b = 0; b < n; ++b) {
+      ASSERT_LE(seen[b], 1) << "candidate " << b << " of particle " << a << " visited twice";
+      if (within_support(cloud.position[a], cloud.position[b])) {
+        ASSERT_EQ(seen[b], 1) << "neighbour " << b << " of particle " << a << " missed";
+      }
+    }
+  }
+}
+
+TEST(CellGrid, HalfStencilVisitsEveryPairOnceFromItsLowerIndex) {
+  for (const unsigned seed : {3u, 5u}) {
+    const SortedCloud cloud = make_sorted_cloud(seed);
+    const auto n = static_cast<std::uint32_t>(cloud.position.size());
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> visits;
+    for (std::uint32_t a = 0; a < n; ++a)
+      cloud.grid.for_each_forward_range(
+          cloud.position[a], a, [&](std::uint32_t begin, std::uint32_t end) {
+            ASSERT_LT(begin, end);
+            for (std::uint32_t b = begin; b < end; ++b) {
+              ASSERT_GT(b, a) << "a candidate before a";
+              if (within_support(cloud.position[a], cloud.position[b])) ++visits[{a, b}];
+            }
+          });
+    std::size_t pairs = 0;
+    for (std::uint32_t a = 0; a < n; ++a)
+      for (std::uint32_t b = a + 1; b < n; ++b)
+        if (within_support(cloud.position[a], cloud.position[b])) {
+          ++pairs;
+          const std::pair<std::uint32_t, std::uint32_t> pair{a, b};
+          ASSERT_EQ(visits[pair], 1) << "pair " << a << ", " << b;
+        }
+    EXPECT_EQ(visits.size(), pairs); // and no pair beyond the support was counted
+    EXPECT_GT(pairs, 10000u);        // the cloud is dense enough to test something
+  }
+}
+
+TEST(CellGrid, RowsPartitionTheSortedParticles) {
+  // rows in order, each the particles whose cell lies in that row, with the empty band's rows
+  // empty: what the symmetric pair sum's two passes rely on
+  const SortedCloud cloud = make_sorted_cloud(7);
+  const int rows = cloud.grid.row_count();
+  EXPECT_EQ(cloud.grid.row_begin(0), 0u);
+  EXPECT_EQ(cloud.grid.row_begin(rows), cloud.position.size());
+  int empty_rows = 0;
+  for (int row = 0; row < rows; ++row) {
+    ASSERT_LE(cloud.grid.row_begin(row), cloud.grid.row_begin(row + 1));
+    if (cloud.grid.row_begin(row) == cloud.grid.row_begin(row + 1)) ++empty_rows;
+    for (std::uint32_t a = cloud.grid.row_begin(row); a < cloud.grid.row_begin(row + 1); ++a)
+      ASSERT_EQ(cloud.grid.cell_coordinates(cloud.position[a])[1], row) << "particle " << a;
+  }
+  EXPECT_GE(empty_rows, 1);
+}
