@@ -83,7 +83,13 @@ public:
   /// Calls visit(begin, end) for each contiguous range of particles in the 3^Dim cells around x.
   template <class Visit>
   void for_each_neighbour_range(const Vec<Dim>& x, Visit&& visit) const {
-    const std::array<int, Dim> centre = cell_coordinates(x);
+    for_each_neighbour_range_of_cell(cell_coordinates(x), visit);
+  }
+
+  /// The same for the 3^Dim cells around the cell with coordinates `centre`: the ranges of every
+  /// particle of that cell, found once for all of them.
+  template <class Visit>
+  void for_each_neighbour_range_of_cell(const std::array<int, Dim>& centre, Visit&& visit) const {
     const int x_low = std::max(centre[0] - 1, 0);
     const int x_high = std::min(centre[0] + 1, counts_[0] - 1);
     for (int row = 0; row < stencil_rows; ++row) {
@@ -103,9 +109,31 @@ public:
     }
   }
 
+  /// The particles of cell number c (after a sort): [cell_begin(c), cell_begin(c + 1)).
+  std::uint32_t cell_begin(std::size_t cell) const {
+    return cell_start_[cell];
+  }
+  /// The coordinates of cell number c (the inverse of linear_index).
+  std::array<int, Dim> coordinates_of_cell(std::size_t cell) const {
+    std::array<int, Dim> coordinates{};
+    for (int d = 0; d < Dim; ++d) {
+      coordinates[d] = static_cast<int>(cell % static_cast<std::size_t>(counts_[d]));
+      cell /= static_cast<std::size_t>(counts_[d]);
+    }
+    return coordinates;
+  }
+  /// Whether `other` has the same cells (so that cell coordinates of one serve the other).
+  bool same_cells_as(const CellGrid& other) const {
+    return lower_ == other.lower_ && cell_size_ == other.cell_size_ && counts_ == other.counts_;
+  }
+
   /// Rows of cells along the last axis (2D: the y rows of the symmetric pair sum).
   int row_count() const {
     return counts_[Dim - 1];
+  }
+  /// Cells per row (2D): row r holds the cells r * row_length() ... (r + 1) * row_length() - 1.
+  int row_length() const {
+    return counts_[0];
   }
   /// The first particle of cell row `row` (2D), for 0 <= row <= row_count(): row r holds the
   /// particles [row_begin(r), row_begin(r + 1)).
@@ -120,8 +148,13 @@ public:
   /// once, from its lower index.
   template <class Visit>
   void for_each_forward_range(const Vec<Dim>& x, std::uint32_t a, Visit&& visit) const {
+    for_each_forward_range_of_cell(cell_coordinates(x), a, visit);
+  }
+  /// The same for particle a of the cell with coordinates `centre`.
+  template <class Visit>
+  void for_each_forward_range_of_cell(const std::array<int, Dim>& centre, std::uint32_t a,
+                                      Visit&& visit) const {
     static_assert(Dim == 2, "the half stencil is written for 2D");
-    const std::array<int, Dim> centre = cell_coordinates(x);
     const int x_low = std::max(centre[0] - 1, 0);
     const int x_high = std::min(centre[0] + 1, counts_[0] - 1);
     const std::uint32_t own_end = cell_start_[linear_index({x_high, centre[1]}) + 1];

@@ -47,6 +47,9 @@ Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
   const double support = kernel_.support_radius();
   fluid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
   solid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
+  // one set of cell coordinates serves both grids (compute_fluid_rates)
+  if (!fluid_grid_.same_cells_as(solid_grid_))
+    throw std::logic_error("fluid and solid cells differ");
   for (std::size_t a = 0; a < scene_.fluid.size(); ++a)
     max_sound_speed_ =
         std::max(max_sound_speed_, scene_.phase_of(scene_.fluid.phase[a]).sound_speed);
@@ -307,17 +310,22 @@ void Solver<Dim>::compute_fluid_rates() {
         FluidPairAccumulators<Dim, Real> row_accumulators = accumulators;
         row_accumulators.write_begin = fluid_grid_.row_begin(row);
         row_accumulators.write_end = fluid_grid_.row_begin(std::min(row + 2, rows));
-        const std::uint32_t row_end = fluid_grid_.row_begin(row + 1);
-        for (std::uint32_t a = fluid_grid_.row_begin(row); a < row_end; ++a) {
-          std::array<CandidateRange, 2> ranges;
-          int range_count = 0;
-          fluid_grid_.for_each_forward_range(
-              f.position[a], a, [&](std::uint32_t begin, std::uint32_t end) {
-                ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
-              });
-          add_fluid_pairs_symmetric(
-              pair_fields, pair_constants[static_cast<std::size_t>(f.phase[a])], kernel,
-              pair_particle(a), a, ranges.data(), range_count, row_accumulators);
+        const int row_length = fluid_grid_.row_length();
+        for (int column = 0; column < row_length; ++column) {
+          const std::size_t cell = static_cast<std::size_t>(row) * row_length + column;
+          const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
+          const std::array<int, Dim> centre{column, row};
+          for (std::uint32_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
+            std::array<CandidateRange, 2> ranges;
+            int range_count = 0;
+            fluid_grid_.for_each_forward_range_of_cell(
+                centre, a, [&](std::uint32_t begin, std::uint32_t end) {
+                  ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+                });
+            add_fluid_pairs_symmetric(
+                pair_fields, pair_constants[static_cast<std::size_t>(f.phase[a])], kernel,
+                pair_particle(a), a, ranges.data(), range_count, row_accumulators);
+          }
         }
       }
     }
@@ -337,57 +345,73 @@ void Solver<Dim>::compute_fluid_rates() {
     return sums;
   };
 
-#pragma omp parallel for schedule(static) reduction(min : first_too_close, closest_r2)
-  for (std::size_t a = 0; a < n; ++a) {
-    const Vec<Dim> x_a = f.position[a];
-    const Vec<Dim> v_a = f.velocity_predicted[a];
-    const double rho_a = f.density_mid[a];
-    const int phase_a = static_cast<int>(f.phase[a]);
-    const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
+  // Cell by cell: the stencil ranges of a cell serve all its particles (the solid grid has the
+  // fluid grid's cells). Cells hold very different numbers of particles, hence the dynamic
+  // schedule; each particle's sums do not depend on it.
+  const std::size_t cells = fluid_grid_.cell_count();
+#pragma omp parallel for schedule(dynamic, 16) reduction(min : first_too_close, closest_r2)
+  for (std::size_t cell = 0; cell < cells; ++cell) {
+    const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
+    if (fluid_grid_.cell_begin(cell) == cell_end) continue;
+    const std::array<int, Dim> centre = fluid_grid_.coordinates_of_cell(cell);
+    std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges, solid_ranges;
+    int range_count = 0, solid_range_count = 0;
+    if (!symmetric)
+      fluid_grid_.for_each_neighbour_range_of_cell(
+          centre, [&](std::uint32_t begin, std::uint32_t end) {
+            ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+          });
+    solid_grid_.for_each_neighbour_range_of_cell(
+        centre, [&](std::uint32_t begin, std::uint32_t end) {
+          if (begin < end)
+            solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
+        });
+    for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
+      const Vec<Dim> x_a = f.position[a];
+      const Vec<Dim> v_a = f.velocity_predicted[a];
+      const double rho_a = f.density_mid[a];
+      const int phase_a = static_cast<int>(f.phase[a]);
+      const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
 
-    FluidPairSums<Dim> pair_sums;
-    if (symmetric) {
-      pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
-                                   : symmetric_sums(symmetric_double_, a);
-    } else {
-      std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges;
-      int range_count = 0;
-      fluid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
-        ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
-      });
-      const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
-      const FluidPairParticle<Dim> particle = pair_particle(a);
-      pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel, particle,
-                                                     ranges.data(), range_count)
-                                   : sum_fluid_pairs(fields, constants, kernel, particle,
-                                                     ranges.data(), range_count);
-    }
-
-    Vec<Dim> solid_acceleration{};
-    solid_grid_.for_each_neighbour_range(x_a, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t k = begin; k < end; ++k) {
-        const Vec<Dim> x_ak = x_a - s.position[k];
-        const double r2 = dot(x_ak, x_ak);
-        if (r2 >= support_squared) continue;
-        closest_r2 = std::min(closest_r2, r2);
-        if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
-        const double r = std::sqrt(r2);
-        solid_acceleration +=
-            boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
-        solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
-        if (background)
-          solid_acceleration += boundary_background_force(
-              boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
-        const Vec<Dim> v_ak = v_a - s.velocity[k];
-        if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-          solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
-                                                       s.density[k], s.mass[k], x_ak, v_ak, r);
+      FluidPairSums<Dim> pair_sums;
+      if (symmetric) {
+        pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
+                                     : symmetric_sums(symmetric_double_, a);
+      } else {
+        const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
+        const FluidPairParticle<Dim> particle = pair_particle(a);
+        pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel, particle,
+                                                       ranges.data(), range_count)
+                                     : sum_fluid_pairs(fields, constants, kernel, particle,
+                                                       ranges.data(), range_count);
       }
-    });
 
-    solid_acceleration_[a] = solid_acceleration;
-    f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
-    f.density_rate[a] = pair_sums.density_rate;
+      Vec<Dim> solid_acceleration{};
+      for (int range = 0; range < solid_range_count; ++range)
+        for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
+             k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
+          const Vec<Dim> x_ak = x_a - s.position[k];
+          const double r2 = dot(x_ak, x_ak);
+          if (r2 >= support_squared) continue;
+          closest_r2 = std::min(closest_r2, r2);
+          if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
+          const double r = std::sqrt(r2);
+          solid_acceleration +=
+              boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
+          solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
+          if (background)
+            solid_acceleration += boundary_background_force(
+                boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
+          const Vec<Dim> v_ak = v_a - s.velocity[k];
+          if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
+            solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
+                                                         s.density[k], s.mass[k], x_ak, v_ak, r);
+        }
+
+      solid_acceleration_[a] = solid_acceleration;
+      f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
+      f.density_rate[a] = pair_sums.density_rate;
+    }
   }
   closest_solid_distance_ = std::sqrt(closest_r2);
   if (first_too_close < n)
@@ -405,7 +429,6 @@ template <bool ApproachingOnly>
 void Solver<Dim>::compute_solid_reactions() {
   const auto& f = scene_.fluid;
   auto& s = scene_.solids;
-  const std::size_t n = s.size();
   const double h = settings_.smoothing_length;
   const double support_squared = 4.0 * h * h;
   std::array<double, phase_count> sound_speed{}, wall_nu_per_alpha{}, mass{};
@@ -419,34 +442,46 @@ void Solver<Dim>::compute_solid_reactions() {
   const auto& boundary = settings_.boundary;
   const bool background = has_background_pressure();
 
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec<Dim> x_k = s.position[k];
-    const Vec<Dim> v_k = s.velocity[k];
-    Vec<Dim> force{};
-    fluid_grid_.for_each_neighbour_range(x_k, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t a = begin; a < end; ++a) {
-        const Vec<Dim> x_ak = f.position[a] - x_k;
-        const double r2 = dot(x_ak, x_ak);
-        if (r2 >= support_squared) continue;
-        const double r = std::sqrt(r2);
-        const int phase_a = static_cast<int>(f.phase[a]);
-        Vec<Dim> acceleration_a =
-            boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
-        acceleration_a += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
-        if (background)
-          acceleration_a += boundary_background_force(boundary, kernel,
-                                                      scene_.phases[phase_a].background_pressure,
-                                                      f.density_mid[a], x_ak, r);
-        const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
-        if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-          acceleration_a +=
-              boundary_viscous_force(boundary, kernel, f.alpha[a] * wall_nu_per_alpha[phase_a],
-                                     f.density_mid[a], s.density[k], s.mass[k], x_ak, v_ak, r);
-        force -= mass[phase_a] * acceleration_a;
-      }
-    });
-    s.force[k] = force;
+  // Cell by cell, as in compute_fluid_rates: the fluid ranges of a cell serve all its solids.
+  const std::size_t cells = solid_grid_.cell_count();
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::size_t cell = 0; cell < cells; ++cell) {
+    const std::uint32_t cell_end = solid_grid_.cell_begin(cell + 1);
+    if (solid_grid_.cell_begin(cell) == cell_end) continue;
+    std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges;
+    int range_count = 0;
+    fluid_grid_.for_each_neighbour_range_of_cell(
+        solid_grid_.coordinates_of_cell(cell), [&](std::uint32_t begin, std::uint32_t end) {
+          if (begin < end) ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+        });
+    for (std::size_t k = solid_grid_.cell_begin(cell); k < cell_end; ++k) {
+      const Vec<Dim> x_k = s.position[k];
+      const Vec<Dim> v_k = s.velocity[k];
+      Vec<Dim> force{};
+      for (int range = 0; range < range_count; ++range)
+        for (std::uint32_t a = ranges[static_cast<std::size_t>(range)].begin;
+             a < ranges[static_cast<std::size_t>(range)].end; ++a) {
+          const Vec<Dim> x_ak = f.position[a] - x_k;
+          const double r2 = dot(x_ak, x_ak);
+          if (r2 >= support_squared) continue;
+          const double r = std::sqrt(r2);
+          const int phase_a = static_cast<int>(f.phase[a]);
+          Vec<Dim> acceleration_a =
+              boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
+          acceleration_a += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
+          if (background)
+            acceleration_a += boundary_background_force(boundary, kernel,
+                                                        scene_.phases[phase_a].background_pressure,
+                                                        f.density_mid[a], x_ak, r);
+          const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
+          if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
+            acceleration_a +=
+                boundary_viscous_force(boundary, kernel, f.alpha[a] * wall_nu_per_alpha[phase_a],
+                                       f.density_mid[a], s.density[k], s.mass[k], x_ak, v_ak, r);
+          force -= mass[phase_a] * acceleration_a;
+        }
+      s.force[k] = force;
+    }
   }
 }
 
