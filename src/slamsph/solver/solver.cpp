@@ -347,9 +347,10 @@ void Solver<Dim>::compute_fluid_rates() {
 
   // Cell by cell: the stencil ranges of a cell serve all its particles (the solid grid has the
   // fluid grid's cells). Cells hold very different numbers of particles, hence the dynamic
-  // schedule; each particle's sums do not depend on it.
+  // schedule, in chunks of 256 cells (16 were slower on 2 threads than the loop over particles:
+  // neighbouring particles written by both threads); each particle's sums do not depend on it.
   const std::size_t cells = fluid_grid_.cell_count();
-#pragma omp parallel for schedule(dynamic, 16) reduction(min : first_too_close, closest_r2)
+#pragma omp parallel for schedule(dynamic, 256) reduction(min : first_too_close, closest_r2)
   for (std::size_t cell = 0; cell < cells; ++cell) {
     const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
     if (fluid_grid_.cell_begin(cell) == cell_end) continue;
@@ -444,7 +445,7 @@ void Solver<Dim>::compute_solid_reactions() {
 
   // Cell by cell, as in compute_fluid_rates: the fluid ranges of a cell serve all its solids.
   const std::size_t cells = solid_grid_.cell_count();
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t cell = 0; cell < cells; ++cell) {
     const std::uint32_t cell_end = solid_grid_.cell_begin(cell + 1);
     if (solid_grid_.cell_begin(cell) == cell_end) continue;
