@@ -445,6 +445,8 @@ void Solver<Dim>::compute_solid_reactions() {
 
   // Cell by cell, as in compute_fluid_rates: the fluid ranges of a cell serve all its solids.
   const std::size_t cells = solid_grid_.cell_count();
+  if (solid_grid_.cell_begin(cells) != s.size())
+    throw std::logic_error("the solid particles changed since they were last sorted");
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t cell = 0; cell < cells; ++cell) {
     const std::uint32_t cell_end = solid_grid_.cell_begin(cell + 1);
