@@ -61,6 +61,15 @@ water_sound_speed = 14.0
                          {"resolution.dp=0.01"});
 }
 
+// Every fluid velocity component drawn uniformly from [-1, 1] m/s.
+Scene<2> with_random_fluid_velocities(Scene<2> scene, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+  for (auto& v : scene.fluid.velocity)
+    v = {jitter(rng), jitter(rng)};
+  return scene;
+}
+
 double momentum_scale(const Scene<2>& scene) {
   double s = 0.0;
   for (std::size_t a = 0; a < scene.fluid.size(); ++a)
@@ -105,11 +114,7 @@ TEST(PairSums, SymmetricGivesTheGatheredRatesOfEveryParticle) {
   // order, so every particle's rates agree to the rounding of its sum. A pair missed or counted
   // twice moves a rate by a whole term, of the order of the rate itself.
   const Case c = plate_near_water();
-  Scene<2> scene = build_scene(c);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> jitter(-1.0, 1.0);
-  for (auto& v : scene.fluid.velocity)
-    v = {jitter(rng), jitter(rng)};
+  Scene<2> scene = with_random_fluid_velocities(build_scene(c), 11);
   SolverSettings<2> settings = solver_settings(c);
   Solver<2> gathered(scene, settings);
   settings.symmetric_pairs = true;
@@ -145,11 +150,7 @@ TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   // the boundary viscosity on air or on water (physics.air_wall_viscosity and
   // physics.water_wall_viscosity, docs/method.md C18 and C20).
   const Case c = plate_near_water();
-  Scene<2> scene = build_scene(c);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-1.0, 1.0);
-  for (auto& v : scene.fluid.velocity)
-    v = {jitter(rng), jitter(rng)};
+  Scene<2> scene = with_random_fluid_velocities(build_scene(c), 7);
   scene.bodies[0].velocity = {0.0, -1.0};
   SolverSettings<2> settings = solver_settings(c);
   settings.start_time = 0.0; // released: the plate moves
