@@ -21,6 +21,7 @@
 #include <cstring>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #ifndef SLAMSPH_SOURCE_DIR
@@ -146,11 +147,14 @@ int main(int argc, char** argv) {
       const int steps = std::max(1, static_cast<int>(std::lround(bench.steps * scale)));
       std::vector<double> fluid_rates, pair_rates;
       for (int r = 0; r < repeats; ++r) {
-        slamsph::Solver<2> solver(slamsph::build_scene(c), slamsph::solver_settings(c));
+        // the pairs counted on the scene before the solver is made, so that the counting's cell
+        // map is not part of the solver's peak memory
+        slamsph::Scene<2> initial_scene = slamsph::build_scene(c);
+        const PairCounts pairs = count_pairs(initial_scene, 2.0 * c.smoothing_length());
+        slamsph::Solver<2> solver(std::move(initial_scene), slamsph::solver_settings(c));
         const auto& scene = solver.scene();
         const std::size_t fluid = scene.fluid.size();
         const std::size_t total = fluid + scene.solids.size();
-        const PairCounts pairs = count_pairs(scene, 2.0 * c.smoothing_length());
         const auto start = std::chrono::steady_clock::now();
         for (int n = 0; n < steps; ++n)
           solver.step(solver.next_time_step());

@@ -1,10 +1,14 @@
 // CellGrid (neighbors/cell_grid.hpp): the stencil ranges of the gather pair sum hold every
 // neighbour within 2h once, and the half stencil of the symmetric pair sum (docs/method.md C26)
-// visits every pair within 2h exactly once, from its lower index.
+// visits every pair within 2h exactly once, from its lower index; the sort is the one stable sort
+// by cell on any number of threads.
 #include "slamsph/neighbors/cell_grid.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -39,7 +43,7 @@ SortedCloud make_sorted_cloud(unsigned seed) {
         {{0.299 * (1.0 - 0.05 * unit(random)), 0.199 * (1.0 - 0.05 * unit(random))}});
   SortedCloud cloud{CellGrid<2>({{0.0, 0.0}}, {{0.3, 0.2}}, support), {}};
   std::vector<std::uint32_t> order;
-  cloud.grid.sort(scattered, order);
+  if (cloud.grid.sort(scattered, order) != scattered.size()) ADD_FAILURE() << "all lie inside";
   for (const std::uint32_t old : order)
     cloud.position.push_back(scattered[old]);
   return cloud;
@@ -113,4 +117,42 @@ TEST(CellGrid, RowsPartitionTheSortedParticles) {
       ASSERT_EQ(cloud.grid.cell_coordinates(cloud.position[a])[1], row) << "particle " << a;
   }
   EXPECT_GE(empty_rows, 1);
+}
+
+TEST(CellGrid, SortIsTheStableSortByCellOnAnyNumberOfThreads) {
+  // The reference: particles by cell, and within a cell by their old index (a stable sort).
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec<2>> scattered;
+  for (int i = 0; i < 5000; ++i)
+    scattered.push_back({{0.3 * unit(random), 0.2 * unit(random) * unit(random)}});
+  CellGrid<2> grid({{0.0, 0.0}}, {{0.3, 0.2}}, support);
+  std::vector<std::uint32_t> expected(scattered.size());
+  for (std::uint32_t i = 0; i < expected.size(); ++i)
+    expected[i] = i;
+  std::stable_sort(expected.begin(), expected.end(), [&](std::uint32_t i, std::uint32_t j) {
+    return grid.linear_index(grid.cell_coordinates(scattered[i])) <
+           grid.linear_index(grid.cell_coordinates(scattered[j]));
+  });
+  const int threads_before = omp_get_max_threads();
+  for (const int threads : {1, 2, 3, 7}) {
+    omp_set_num_threads(threads);
+    std::vector<std::uint32_t> order;
+    ASSERT_EQ(grid.sort(scattered, order), scattered.size()) << threads << " threads";
+    EXPECT_EQ(order, expected) << threads << " threads";
+    for (std::size_t cell = 0; cell < grid.cell_count(); ++cell)
+      for (std::uint32_t k = grid.cell_begin(cell); k < grid.cell_begin(cell + 1); ++k)
+        ASSERT_EQ(grid.linear_index(grid.cell_coordinates(scattered[order[k]])), cell);
+    ASSERT_EQ(grid.cell_begin(grid.cell_count()), scattered.size());
+  }
+  // particles outside the grid: the lowest index is reported, whichever thread meets it
+  scattered[4100] = {{0.1, -0.01}};
+  scattered[2600] = {{0.31, 0.1}};
+  scattered[3900] = {{0.1, std::nan("")}};
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    std::vector<std::uint32_t> order;
+    EXPECT_EQ(grid.sort(scattered, order), 2600u) << threads << " threads";
+  }
+  omp_set_num_threads(threads_before);
 }

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <omp.h>
 #include <vector>
 
 namespace slamsph {
@@ -50,6 +51,17 @@ public:
     }
     return cell;
   }
+  /// contains(x) and, if so, cell_coordinates(x) in `cell`, with one division per axis.
+  bool coordinates_inside(const Vec<Dim>& x, std::array<int, Dim>& cell) const {
+    std::array<int, Dim> inside{};
+    for (int d = 0; d < Dim; ++d) {
+      const double s = (x[d] - lower_[d]) / cell_size_[d];
+      if (!(s >= 0.0 && s < counts_[d])) return false; // also false for NaN
+      inside[d] = static_cast<int>(s);                 // = floor(s), s >= 0
+    }
+    cell = inside;
+    return true;
+  }
   std::size_t linear_index(const std::array<int, Dim>& cell) const {
     std::size_t index = 0;
     for (int d = Dim - 1; d >= 0; --d)
@@ -58,23 +70,53 @@ public:
   }
 
   /// Stable counting sort by cell: order[new] = old. Afterwards, once the caller has reordered its
-  /// arrays with `order`, cell c holds the particles [cell_start[c], cell_start[c+1]).
-  void sort(const std::vector<Vec<Dim>>& positions, std::vector<std::uint32_t>& order) {
+  /// arrays with `order`, cell c holds the particles [cell_start[c], cell_start[c+1]). Returns the
+  /// lowest index of a particle outside the grid (sorted into the first cell), or n if none.
+  /// The threads count and place contiguous blocks of particles, the blocks in order: a stable
+  /// sort has one result, so `order` does not depend on the thread count.
+  [[nodiscard]] std::size_t sort(const std::vector<Vec<Dim>>& positions,
+                                 std::vector<std::uint32_t>& order) {
     const std::size_t n = positions.size();
     cell_of_particle_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      cell_of_particle_[i] =
-          static_cast<std::uint32_t>(linear_index(cell_coordinates(positions[i])));
-    std::fill(cell_start_.begin(), cell_start_.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i)
-      ++cell_start_[cell_of_particle_[i] + 1];
-    for (std::size_t c = 0; c < cell_count_total_; ++c)
-      cell_start_[c + 1] += cell_start_[c];
-    cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
     order.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-      order[cursor_[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
+    std::size_t first_outside = n;
+#pragma omp parallel reduction(min : first_outside)
+    {
+      const std::size_t blocks = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t block = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t begin = n * block / blocks, end = n * (block + 1) / blocks;
+#pragma omp single
+      block_cursor_.assign(blocks * cell_count_total_, 0u); // [block][cell]: counts, then cursors
+      std::uint32_t* cursor = block_cursor_.data() + block * cell_count_total_;
+      for (std::size_t i = begin; i < end; ++i) {
+        std::array<int, Dim> coordinates{}; // the first cell for a particle outside
+        if (!coordinates_inside(positions[i], coordinates))
+          first_outside = std::min(first_outside, i);
+        const auto cell = static_cast<std::uint32_t>(linear_index(coordinates));
+        cell_of_particle_[i] = cell;
+        ++cursor[cell];
+      }
+#pragma omp barrier
+#pragma omp single
+      {
+        // cell_start_[c] = the particles of all cells before c; each block's cursor of cell c
+        // starts after those of c in the blocks before it
+        std::uint32_t total = 0;
+        for (std::size_t c = 0; c < cell_count_total_; ++c) {
+          cell_start_[c] = total;
+          for (std::size_t b = 0; b < blocks; ++b) {
+            std::uint32_t& count = block_cursor_[b * cell_count_total_ + c];
+            const std::uint32_t block_count = count;
+            count = total;
+            total += block_count;
+          }
+        }
+        cell_start_[cell_count_total_] = total;
+      } // implicit barrier
+      for (std::size_t i = begin; i < end; ++i)
+        order[cursor[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    return first_outside;
   }
 
   /// Rows of cells in the stencil: each is one contiguous range of particles.
@@ -180,7 +222,7 @@ private:
   std::size_t cell_count_total_ = 0;
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_of_particle_;
-  std::vector<std::uint32_t> cursor_;
+  std::vector<std::uint32_t> block_cursor_; // the sort's per-block counts and cursors
 };
 
 } // namespace slamsph

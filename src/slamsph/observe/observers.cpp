@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 namespace slamsph {
 
@@ -149,7 +150,8 @@ public:
         lower[d] = std::min(lower[d], x[d]), upper[d] = std::max(upper[d], x[d]);
     if (positions_.empty()) lower = upper = {};
     grid_ = CellGrid<2>(lower, upper + Vec2{{radius, radius}}, radius);
-    grid_.sort(positions_, order_);
+    if (grid_.sort(positions_, order_) != positions_.size())
+      throw std::logic_error("a fluid particle lies outside its own bounding box");
   }
   // visit(b) for every fluid particle b with |x_b - x| <= radius (radius <= the cell edge)
   template <class Visit>

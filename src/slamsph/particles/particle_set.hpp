@@ -47,6 +47,14 @@ struct FluidParticles {
   /// Applies new[i] = old[order[i]] to every field.
   void reorder(const std::vector<std::uint32_t>& order, std::vector<Vec<Dim>>& vec_scratch,
                std::vector<double>& scalar_scratch);
+  /// The same for the fields that the force pass reads: all but `acceleration`, `density_rate`
+  /// and `pressure`, which it overwrites for every particle and which are left in the old order.
+  void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
+                              std::vector<Vec<Dim>>& vec_scratch,
+                              std::vector<double>& scalar_scratch);
+  /// Frees the capacity that push_back left beyond size() (the scene is built particle by
+  /// particle).
+  void shrink_to_fit();
 };
 
 inline constexpr std::int32_t tank_body = -1;
@@ -80,6 +88,11 @@ struct SolidParticles {
 
   void reorder(const std::vector<std::uint32_t>& order, std::vector<Vec<Dim>>& vec_scratch,
                std::vector<double>& scalar_scratch);
+  /// The same for all but `force`, which the reactions overwrite for every particle.
+  void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
+                              std::vector<Vec<Dim>>& vec_scratch,
+                              std::vector<double>& scalar_scratch);
+  void shrink_to_fit();
 
   /// Removes the particles of one body (the gate at release); the others keep their order.
   void remove_body(std::int32_t body_index) {
@@ -115,32 +128,61 @@ void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
 } // namespace detail
 
 template <int Dim>
-void FluidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
-                                  std::vector<Vec<Dim>>& vs, std::vector<double>& ss) {
+void FluidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order,
+                                                 std::vector<Vec<Dim>>& vs,
+                                                 std::vector<double>& ss) {
   detail::permute(position, order, vs);
   detail::permute(velocity, order, vs);
   detail::permute(velocity_predicted, order, vs);
-  detail::permute(acceleration, order, vs);
   detail::permute(density, order, ss);
   detail::permute(density_mid, order, ss);
-  detail::permute(density_rate, order, ss);
-  detail::permute(pressure, order, ss);
   detail::permute(alpha, order, ss);
   detail::permute(phase, order);
   detail::permute(id, order);
 }
 
 template <int Dim>
-void SolidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
+void FluidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
                                   std::vector<Vec<Dim>>& vs, std::vector<double>& ss) {
+  reorder_for_force_pass(order, vs, ss);
+  detail::permute(acceleration, order, vs);
+  detail::permute(density_rate, order, ss);
+  detail::permute(pressure, order, ss);
+}
+
+template <int Dim>
+void FluidParticles<Dim>::shrink_to_fit() {
+  position.shrink_to_fit(), velocity.shrink_to_fit(), velocity_predicted.shrink_to_fit();
+  acceleration.shrink_to_fit(), density.shrink_to_fit(), density_mid.shrink_to_fit();
+  density_rate.shrink_to_fit(), pressure.shrink_to_fit(), alpha.shrink_to_fit();
+  phase.shrink_to_fit(), id.shrink_to_fit();
+}
+
+template <int Dim>
+void SolidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order,
+                                                 std::vector<Vec<Dim>>& vs,
+                                                 std::vector<double>& ss) {
   detail::permute(position, order, vs);
   detail::permute(velocity, order, vs);
   detail::permute(body_offset, order, vs);
-  detail::permute(force, order, vs);
   detail::permute(mass, order, ss);
   detail::permute(density, order, ss);
   detail::permute(body, order);
   detail::permute(id, order);
+}
+
+template <int Dim>
+void SolidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
+                                  std::vector<Vec<Dim>>& vs, std::vector<double>& ss) {
+  reorder_for_force_pass(order, vs, ss);
+  detail::permute(force, order, vs);
+}
+
+template <int Dim>
+void SolidParticles<Dim>::shrink_to_fit() {
+  position.shrink_to_fit(), velocity.shrink_to_fit(), body_offset.shrink_to_fit();
+  force.shrink_to_fit(), mass.shrink_to_fit(), density.shrink_to_fit();
+  body.shrink_to_fit(), id.shrink_to_fit();
 }
 
 } // namespace slamsph

@@ -255,6 +255,8 @@ Scene<2> build_scene(const Case& c) {
     for (int k = 0; air_base + (k + 1) * dp <= tank_height + 1e-9; ++k)
       add_air({column_x, air_base + (k + 0.5) * dp});
   }
+  scene.fluid.shrink_to_fit();
+  scene.solids.shrink_to_fit();
   return scene;
 }
 

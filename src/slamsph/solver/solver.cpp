@@ -68,7 +68,7 @@ Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
     if (!fluid_grid_.contains(scene_.solids.position[k]))
       throw SimulationError(fmt::format("solid particle {} at ({}) lies outside the domain",
                                         scene_.solids.id[k], scene_.solids.position[k][0]));
-  check_state();
+  check_state(find_state_faults());
 }
 
 template <int Dim>
@@ -99,12 +99,12 @@ void Solver<Dim>::step(double dt) {
   }
   drift_half(dt);
   evaluate_forces();
-  kick_and_drift(dt);
+  const StateFaults faults = kick_and_drift(dt);
   time_ += dt;
   last_time_step_ = dt;
   if (step_count_ == 0) initial_time_step_ = dt;
   ++step_count_;
-  check_state();
+  check_state(faults);
 }
 
 template <int Dim>
@@ -166,21 +166,19 @@ void Solver<Dim>::drift_half(double dt) {
 template <int Dim>
 void Solver<Dim>::build_neighbours() {
   auto& f = scene_.fluid;
-  for (std::size_t a = 0; a < f.size(); ++a)
-    if (!fluid_grid_.contains(f.position[a])) fail_particle(a, "left the domain");
-  fluid_grid_.sort(f.position, order_);
-  f.reorder(order_, vec_scratch_, scalar_scratch_);
+  const std::size_t first_outside = fluid_grid_.sort(f.position, order_);
+  if (first_outside < f.size()) fail_particle(first_outside, "left the domain");
+  f.reorder_for_force_pass(order_, vec_scratch_, scalar_scratch_);
   if (!scene_.bodies.empty() || step_count_ == 0 || solids_changed_) {
     solids_changed_ = false;
     auto& s = scene_.solids;
-    for (std::size_t k = 0; k < s.size(); ++k)
-      if (!solid_grid_.contains(s.position[k]))
-        throw SimulationError(fmt::format("t = {:.6g} s, step {}: solid particle {} (body {}) left "
-                                          "the domain at ({:.6g}, {:.6g})",
-                                          time_, step_count_, s.id[k], s.body[k], s.position[k][0],
-                                          s.position[k][1]));
-    solid_grid_.sort(s.position, order_);
-    s.reorder(order_, vec_scratch_, scalar_scratch_);
+    const std::size_t k = solid_grid_.sort(s.position, order_);
+    if (k < s.size())
+      throw SimulationError(fmt::format("t = {:.6g} s, step {}: solid particle {} (body {}) left "
+                                        "the domain at ({:.6g}, {:.6g})",
+                                        time_, step_count_, s.id[k], s.body[k], s.position[k][0],
+                                        s.position[k][1]));
+    s.reorder_for_force_pass(order_, solid_vec_scratch_, solid_scalar_scratch_);
   }
 }
 
@@ -188,27 +186,33 @@ template <int Dim>
 void Solver<Dim>::compute_pressure() {
   auto& f = scene_.fluid;
   const std::size_t n = f.size();
-  inverse_density_.resize(n);
-  phase_index_.resize(n);
+  // What the pair sum reads besides the state, in the precision it computes in (only one of
+  // the two sets of arrays is kept)
+  const bool single_precision = settings_.single_precision_pairs;
+  auto& single = single_;
+  if (single_precision) {
+    single.velocity.resize(n);
+    for (auto* field : {&single.density, &single.inverse_density, &single.pressure, &single.alpha,
+                        &single.phase_index})
+      field->resize(n);
+  } else {
+    inverse_density_.resize(n);
+    phase_index_.resize(n);
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
-    inverse_density_[a] = 1.0 / f.density_mid[a];
-    phase_index_[a] = static_cast<double>(f.phase[a]);
-  }
-  if (!settings_.single_precision_pairs) return;
-  auto& single = single_;
-  single.velocity.resize(n);
-  for (auto* field : {&single.density, &single.inverse_density, &single.pressure, &single.alpha,
-                      &single.phase_index})
-    field->resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+    const double inverse_density = 1.0 / f.density_mid[a];
+    if (!single_precision) {
+      inverse_density_[a] = inverse_density;
+      phase_index_[a] = static_cast<double>(f.phase[a]);
+      continue;
+    }
     for (int d = 0; d < Dim; ++d)
       single.velocity[a][static_cast<std::size_t>(d)] =
           static_cast<float>(f.velocity_predicted[a][d]);
     single.density[a] = static_cast<float>(f.density_mid[a]);
-    single.inverse_density[a] = static_cast<float>(inverse_density_[a]);
+    single.inverse_density[a] = static_cast<float>(inverse_density);
     single.pressure[a] = static_cast<float>(f.pressure[a]);
     single.alpha[a] = static_cast<float>(f.alpha[a]);
     single.phase_index[a] = static_cast<float>(f.phase[a]);
@@ -281,9 +285,9 @@ void Solver<Dim>::compute_fluid_rates() {
   const auto pair_particle = [&](std::size_t a) {
     const int phase_a = static_cast<int>(f.phase[a]);
     return FluidPairParticle<Dim>{f.position[a],    f.velocity_predicted[a],
-                                  f.density_mid[a], inverse_density_[a],
+                                  f.density_mid[a], 1.0 / f.density_mid[a],
                                   f.pressure[a],    f.alpha[a] * nu_per_alpha[phase_a],
-                                  phase_index_[a]};
+                                  double(phase_a)};
   };
 
   // The symmetric form (docs/method.md C26): each pair once, from its lower index, with the terms
@@ -501,10 +505,44 @@ void Solver<Dim>::compute_body_accelerations() {
         body.held ? Vec<Dim>{} : body.acceleration_from(body.fluid_force, settings_.gravity);
 }
 
+// What check_state finds wrong with fluid particle a, the first of: a non-finite state, a
+// position outside the domain, a density outside [0.5, 2] rho_0
+template <int Dim>
+[[gnu::always_inline]] inline typename Solver<Dim>::StateFault
+Solver<Dim>::state_fault(std::size_t a) const {
+  const auto& f = scene_.fluid;
+  bool finite = std::isfinite(f.density[a]);
+  for (int d = 0; d < Dim; ++d)
+    finite = finite && std::isfinite(f.velocity[a][d]) && std::isfinite(f.position[a][d]);
+  if (!finite) return StateFault::non_finite;
+  if (!fluid_grid_.contains(f.position[a])) return StateFault::outside;
+  const double ratio = f.density[a] / scene_.phase_of(f.phase[a]).rest_density;
+  if (ratio < 0.5 || ratio > 2.0) return StateFault::density;
+  return StateFault::none;
+}
+
+template <int Dim>
+[[gnu::always_inline]] inline void Solver<Dim>::StateFaults::offer(StateFault fault,
+                                                                   std::size_t a) {
+  switch (fault) {
+  case StateFault::none:
+    break;
+  case StateFault::non_finite:
+    first_non_finite = std::min(first_non_finite, a);
+    break;
+  case StateFault::outside:
+    first_outside = std::min(first_outside, a);
+    break;
+  case StateFault::density:
+    first_density = std::min(first_density, a);
+    break;
+  }
+}
+
 // Step 3: v^{n+1} = v^n + dt F; x^{n+1} = x^{n+1/2} + dt/2 v^{n+1};
 // rho^{n+1} = rho^n (2 + eps)/(2 - eps), eps = dt D / rho^{n+1/2}
 template <int Dim>
-void Solver<Dim>::kick_and_drift(double dt) {
+typename Solver<Dim>::StateFaults Solver<Dim>::kick_and_drift(double dt) {
   auto& f = scene_.fluid;
   const std::size_t n = f.size();
   const double half = 0.5 * dt;
@@ -517,9 +555,14 @@ void Solver<Dim>::kick_and_drift(double dt) {
   // blocks in order, so that the total does not depend on the thread count.
   constexpr std::size_t block = 4096;
   work_per_block_.assign((n + block - 1) / block, 0.0);
-#pragma omp parallel for schedule(static)
+  // and the checks of check_state on the new state, in the same pass
+  std::size_t first_non_finite = n, first_outside = n, first_density = n;
+#pragma omp parallel for schedule(static)                                                          \
+    reduction(min                                                                                  \
+              : first_non_finite, first_outside, first_density)
   for (std::size_t first = 0; first < n; first += block) {
     double power = 0.0;
+    StateFaults faults{first_non_finite, first_outside, first_density};
     for (std::size_t a = first; a < std::min(first + block, n); ++a) {
       const Vec<Dim> start_velocity = f.velocity[a];
       f.velocity[a] = (start_velocity + dt * f.acceleration[a]) * damping;
@@ -529,8 +572,11 @@ void Solver<Dim>::kick_and_drift(double dt) {
       const double eps = dt * f.density_rate[a] / f.density_mid[a];
       f.density[a] *= (2.0 + eps) / (2.0 - eps);
       if (switched) f.alpha[a] = switched_alpha(a, dt);
+      faults.offer(state_fault(a), a);
     }
     work_per_block_[first / block] = power;
+    first_non_finite = faults.first_non_finite, first_outside = faults.first_outside;
+    first_density = faults.first_density;
   }
   double work = 0.0; // power of every fluid-solid force, times dt below
   for (const double power : work_per_block_)
@@ -546,6 +592,7 @@ void Solver<Dim>::kick_and_drift(double dt) {
     place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
   }
   boundary_work_ += dt * work;
+  return {first_non_finite, first_outside, first_density};
 }
 
 // Viscosity switch (Morris & Monaghan 1997): d alpha/dt = -(alpha - alpha_min)/tau + S,
@@ -562,31 +609,31 @@ double Solver<Dim>::switched_alpha(std::size_t a, double dt) const {
 }
 
 template <int Dim>
-void Solver<Dim>::check_state() const {
-  const auto& f = scene_.fluid;
-  const std::size_t n = f.size();
-  // The first offending particle (lowest index) for each check, so the report is
-  // thread-independent.
+typename Solver<Dim>::StateFaults Solver<Dim>::find_state_faults() const {
+  const std::size_t n = scene_.fluid.size();
   std::size_t first_non_finite = n, first_outside = n, first_density = n;
 #pragma omp parallel for schedule(static)                                                          \
     reduction(min                                                                                  \
               : first_non_finite, first_outside, first_density)
   for (std::size_t a = 0; a < n; ++a) {
-    bool finite = std::isfinite(f.density[a]);
-    for (int d = 0; d < Dim; ++d)
-      finite = finite && std::isfinite(f.velocity[a][d]) && std::isfinite(f.position[a][d]);
-    const double ratio = f.density[a] / scene_.phase_of(f.phase[a]).rest_density;
-    if (!finite)
-      first_non_finite = std::min(first_non_finite, a);
-    else if (!fluid_grid_.contains(f.position[a]))
-      first_outside = std::min(first_outside, a);
-    else if (ratio < 0.5 || ratio > 2.0)
-      first_density = std::min(first_density, a);
+    StateFaults faults{first_non_finite, first_outside, first_density};
+    faults.offer(state_fault(a), a);
+    first_non_finite = faults.first_non_finite, first_outside = faults.first_outside;
+    first_density = faults.first_density;
   }
-  if (first_non_finite < n)
-    fail_particle(first_non_finite, "has a non-finite position, velocity or density");
-  if (first_outside < n) fail_particle(first_outside, "left the domain");
-  if (first_density < n) fail_particle(first_density, "has a density outside [0.5, 2] rho_0");
+  return {first_non_finite, first_outside, first_density};
+}
+
+// Stops the run at the first (lowest-index) offending particle of each check, so that the report
+// does not depend on the threads, and when the time step has collapsed.
+template <int Dim>
+void Solver<Dim>::check_state(const StateFaults& faults) const {
+  const std::size_t n = scene_.fluid.size();
+  if (faults.first_non_finite < n)
+    fail_particle(faults.first_non_finite, "has a non-finite position, velocity or density");
+  if (faults.first_outside < n) fail_particle(faults.first_outside, "left the domain");
+  if (faults.first_density < n)
+    fail_particle(faults.first_density, "has a density outside [0.5, 2] rho_0");
   if (step_count_ > 0 && initial_time_step_ > 0.0 && last_time_step_ < 1e-4 * initial_time_step_)
     throw SimulationError(fmt::format("t = {:.6g} s, step {}: the time step collapsed to {:.3g} s "
                                       "(initial {:.3g} s): accelerations are diverging",

@@ -105,7 +105,16 @@ private:
   template <bool ApproachingOnly>
   void compute_solid_reactions();
   void compute_body_accelerations();
-  void kick_and_drift(double dt);
+  // The first (lowest-index) fluid particle that fails each check of check_state, or n
+  enum class StateFault { none, non_finite, outside, density };
+  struct StateFaults {
+    std::size_t first_non_finite, first_outside, first_density;
+    void offer(StateFault fault, std::size_t a);
+  };
+  StateFault state_fault(std::size_t a) const;
+  StateFaults find_state_faults() const;
+  /// Step 3, with the checks of the new state in the same pass.
+  StateFaults kick_and_drift(double dt);
   double switched_alpha(std::size_t a, double dt) const;
   // 1, or 0 for a phase whose physics.<phase>_wall_viscosity is false: the factor on nu in the
   // boundary viscosity, the same on the fluid side and on the reaction
@@ -120,7 +129,7 @@ private:
       if (phase.background_pressure != 0.0) return true;
     return false;
   }
-  void check_state() const;
+  void check_state(const StateFaults& faults) const;
   [[noreturn]] void fail_particle(std::size_t a, const std::string& what) const;
 
   Scene<Dim> scene_;
@@ -129,11 +138,13 @@ private:
   CellGrid<Dim> fluid_grid_;
   CellGrid<Dim> solid_grid_;
   std::vector<std::uint32_t> order_;
-  std::vector<Vec<Dim>> vec_scratch_;
-  std::vector<double> scalar_scratch_;
-  std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle, set with the pressure
-  std::vector<double>
-      phase_index_; // the phase as a double, so the SIMD pair loop has one lane width
+  // The reorder's scratch, swapped with each field in turn: one pair for the fluid and one for the
+  // solids, so that no solid field is handed a buffer of the fluid's size
+  std::vector<Vec<Dim>> vec_scratch_, solid_vec_scratch_;
+  std::vector<double> scalar_scratch_, solid_scalar_scratch_;
+  // Set with the pressure for the pair sum in double (physics.pair_precision = "double"):
+  std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle
+  std::vector<double> phase_index_; // the phase as a double, so the SIMD loop has one lane width
   // What the single-precision pair sum reads, rounded to float with the pressure each step
   // (filled only with physics.pair_precision = "float")
   struct SinglePrecisionFields {
