@@ -9,6 +9,9 @@
 
 namespace slamsph {
 
+#pragma omp declare reduction(lowest:StateFaults                                                   \
+                              : omp_out.merge(omp_in)) initializer(omp_priv = omp_orig)
+
 SolverSettings<2> solver_settings(const Case& c) {
   SolverSettings<2> s;
   s.smoothing_length = c.smoothing_length();
@@ -98,7 +101,7 @@ void Solver<Dim>::step(double dt) {
     solids_changed_ = true;
   }
   drift_half(dt);
-  evaluate_forces();
+  evaluate_forces(dt);
   const StateFaults faults = kick_and_drift(dt);
   time_ += dt;
   last_time_step_ = dt;
@@ -119,19 +122,19 @@ void Solver<Dim>::evaluate_rates() {
     body.velocity_predicted = body.velocity;
     place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
   }
-  evaluate_forces();
+  evaluate_forces(0.0);
 }
 
 // Step 2: neighbours at the mid-step positions, then P(rho^{n+1/2}), F, D and the reactions.
 template <int Dim>
-void Solver<Dim>::evaluate_forces() {
+void Solver<Dim>::evaluate_forces(double dt) {
   build_neighbours();
   compute_pressure();
   if (settings_.viscosity_approaching_only) {
-    compute_fluid_rates<true>();
+    compute_fluid_rates<true>(dt);
     compute_solid_reactions<true>();
   } else {
-    compute_fluid_rates<false>();
+    compute_fluid_rates<false>(dt);
     compute_solid_reactions<false>();
   }
   compute_body_accelerations();
@@ -223,7 +226,7 @@ void Solver<Dim>::compute_pressure() {
 // (paper eqs. 1, 3-9). The sum order per particle is fixed, so results do not depend on threads.
 template <int Dim>
 template <bool ApproachingOnly>
-void Solver<Dim>::compute_fluid_rates() {
+void Solver<Dim>::compute_fluid_rates(double dt) {
   auto& f = scene_.fluid;
   const auto& s = scene_.solids;
   const std::size_t n = f.size();
@@ -274,7 +277,6 @@ void Solver<Dim>::compute_fluid_rates() {
     single_fields.phase_index = single_.phase_index.data();
     single_fields.count = n;
   }
-  solid_acceleration_.resize(n);
   const auto& kernel = kernel_;
   const auto& boundary = settings_.boundary;
   const bool background = has_background_pressure();
@@ -353,70 +355,84 @@ void Solver<Dim>::compute_fluid_rates() {
   // fluid grid's cells). Cells hold very different numbers of particles, hence the dynamic
   // schedule, in chunks of 256 cells (16 were slower on 2 threads than the loop over particles:
   // neighbouring particles written by both threads); each particle's sums do not depend on it.
+  // With the forces, the power of the fluid-solid forces over the step to come (energy budget,
+  // method.md §1.10): m_a f^s_a . (v^n + v^{n+1})/2, with v^{n+1} as the kick will compute it,
+  // summed per chunk and the chunks in order, so that the total does not depend on the threads.
   const std::size_t cells = fluid_grid_.cell_count();
-#pragma omp parallel for schedule(dynamic, 256) reduction(min : first_too_close, closest_r2)
-  for (std::size_t cell = 0; cell < cells; ++cell) {
-    const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
-    if (fluid_grid_.cell_begin(cell) == cell_end) continue;
-    const std::array<int, Dim> centre = fluid_grid_.coordinates_of_cell(cell);
-    std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges, solid_ranges;
-    int range_count = 0, solid_range_count = 0;
-    if (!symmetric)
-      fluid_grid_.for_each_neighbour_range_of_cell(
+  constexpr std::size_t chunk = 256;
+  const std::size_t chunks = (cells + chunk - 1) / chunk;
+  power_per_chunk_.assign(chunks, 0.0);
+  const double damping = velocity_damping(dt);
+#pragma omp parallel for schedule(dynamic) reduction(min : first_too_close, closest_r2)
+  for (std::size_t first_cell = 0; first_cell < cells; first_cell += chunk) {
+    double power = 0.0;
+    for (std::size_t cell = first_cell; cell < std::min(first_cell + chunk, cells); ++cell) {
+      const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
+      if (fluid_grid_.cell_begin(cell) == cell_end) continue;
+      const std::array<int, Dim> centre = fluid_grid_.coordinates_of_cell(cell);
+      std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges, solid_ranges;
+      int range_count = 0, solid_range_count = 0;
+      if (!symmetric)
+        fluid_grid_.for_each_neighbour_range_of_cell(
+            centre, [&](std::uint32_t begin, std::uint32_t end) {
+              ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+            });
+      solid_grid_.for_each_neighbour_range_of_cell(
           centre, [&](std::uint32_t begin, std::uint32_t end) {
-            ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+            if (begin < end)
+              solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
           });
-    solid_grid_.for_each_neighbour_range_of_cell(
-        centre, [&](std::uint32_t begin, std::uint32_t end) {
-          if (begin < end)
-            solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
-        });
-    for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
-      const Vec<Dim> x_a = f.position[a];
-      const Vec<Dim> v_a = f.velocity_predicted[a];
-      const double rho_a = f.density_mid[a];
-      const int phase_a = static_cast<int>(f.phase[a]);
-      const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
+      for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
+        const Vec<Dim> x_a = f.position[a];
+        const Vec<Dim> v_a = f.velocity_predicted[a];
+        const double rho_a = f.density_mid[a];
+        const int phase_a = static_cast<int>(f.phase[a]);
+        const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
 
-      FluidPairSums<Dim> pair_sums;
-      if (symmetric) {
-        pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
-                                     : symmetric_sums(symmetric_double_, a);
-      } else {
-        const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
-        const FluidPairParticle<Dim> particle = pair_particle(a);
-        pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel, particle,
-                                                       ranges.data(), range_count)
-                                     : sum_fluid_pairs(fields, constants, kernel, particle,
-                                                       ranges.data(), range_count);
-      }
-
-      Vec<Dim> solid_acceleration{};
-      for (int range = 0; range < solid_range_count; ++range)
-        for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
-             k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
-          const Vec<Dim> x_ak = x_a - s.position[k];
-          const double r2 = dot(x_ak, x_ak);
-          if (r2 >= support_squared) continue;
-          closest_r2 = std::min(closest_r2, r2);
-          if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
-          const double r = std::sqrt(r2);
-          solid_acceleration +=
-              boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
-          solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
-          if (background)
-            solid_acceleration += boundary_background_force(
-                boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
-          const Vec<Dim> v_ak = v_a - s.velocity[k];
-          if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-            solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
-                                                         s.density[k], s.mass[k], x_ak, v_ak, r);
+        FluidPairSums<Dim> pair_sums;
+        if (symmetric) {
+          pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
+                                       : symmetric_sums(symmetric_double_, a);
+        } else {
+          const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
+          const FluidPairParticle<Dim> particle = pair_particle(a);
+          pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel, particle,
+                                                         ranges.data(), range_count)
+                                       : sum_fluid_pairs(fields, constants, kernel, particle,
+                                                         ranges.data(), range_count);
         }
 
-      solid_acceleration_[a] = solid_acceleration;
-      f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
-      f.density_rate[a] = pair_sums.density_rate;
+        Vec<Dim> solid_acceleration{};
+        for (int range = 0; range < solid_range_count; ++range)
+          for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
+               k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
+            const Vec<Dim> x_ak = x_a - s.position[k];
+            const double r2 = dot(x_ak, x_ak);
+            if (r2 >= support_squared) continue;
+            closest_r2 = std::min(closest_r2, r2);
+            if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
+            const double r = std::sqrt(r2);
+            solid_acceleration +=
+                boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
+            solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
+            if (background)
+              solid_acceleration += boundary_background_force(
+                  boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
+            const Vec<Dim> v_ak = v_a - s.velocity[k];
+            if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
+              solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
+                                                           s.density[k], s.mass[k], x_ak, v_ak, r);
+          }
+
+        f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
+        f.density_rate[a] = pair_sums.density_rate;
+        if (solid_range_count > 0) {
+          const Vec<Dim> end_velocity = (f.velocity[a] + dt * f.acceleration[a]) * damping;
+          power += mass[phase_a] * dot(solid_acceleration, 0.5 * (f.velocity[a] + end_velocity));
+        }
+      }
     }
+    power_per_chunk_[first_cell / chunk] = power;
   }
   closest_solid_distance_ = std::sqrt(closest_r2);
   if (first_too_close < n)
@@ -508,8 +524,7 @@ void Solver<Dim>::compute_body_accelerations() {
 // What check_state finds wrong with fluid particle a, the first of: a non-finite state, a
 // position outside the domain, a density outside [0.5, 2] rho_0
 template <int Dim>
-[[gnu::always_inline]] inline typename Solver<Dim>::StateFault
-Solver<Dim>::state_fault(std::size_t a) const {
+[[gnu::always_inline]] inline StateFault Solver<Dim>::state_fault(std::size_t a) const {
   const auto& f = scene_.fluid;
   bool finite = std::isfinite(f.density[a]);
   for (int d = 0; d < Dim; ++d)
@@ -521,65 +536,30 @@ Solver<Dim>::state_fault(std::size_t a) const {
   return StateFault::none;
 }
 
-template <int Dim>
-[[gnu::always_inline]] inline void Solver<Dim>::StateFaults::offer(StateFault fault,
-                                                                   std::size_t a) {
-  switch (fault) {
-  case StateFault::none:
-    break;
-  case StateFault::non_finite:
-    first_non_finite = std::min(first_non_finite, a);
-    break;
-  case StateFault::outside:
-    first_outside = std::min(first_outside, a);
-    break;
-  case StateFault::density:
-    first_density = std::min(first_density, a);
-    break;
-  }
-}
-
 // Step 3: v^{n+1} = v^n + dt F; x^{n+1} = x^{n+1/2} + dt/2 v^{n+1};
 // rho^{n+1} = rho^n (2 + eps)/(2 - eps), eps = dt D / rho^{n+1/2}
 template <int Dim>
-typename Solver<Dim>::StateFaults Solver<Dim>::kick_and_drift(double dt) {
+StateFaults Solver<Dim>::kick_and_drift(double dt) {
   auto& f = scene_.fluid;
   const std::size_t n = f.size();
   const double half = 0.5 * dt;
-  const double midpoint_time = time_ + half;
-  const double damping =
-      midpoint_time < settings_.damping_end_time ? std::exp(-settings_.damping_rate * dt) : 1.0;
+  const double damping = velocity_damping(dt);
   const bool switched = settings_.viscosity_switch;
-  // With the kick, the work of the fluid-solid forces over the step (energy budget, method.md
-  // §1.10): m_a f^s_a . (v^n + v^{n+1})/2, the power, summed per fixed block of particles and the
-  // blocks in order, so that the total does not depend on the thread count.
-  constexpr std::size_t block = 4096;
-  work_per_block_.assign((n + block - 1) / block, 0.0);
-  // and the checks of check_state on the new state, in the same pass
-  std::size_t first_non_finite = n, first_outside = n, first_density = n;
-#pragma omp parallel for schedule(static)                                                          \
-    reduction(min                                                                                  \
-              : first_non_finite, first_outside, first_density)
-  for (std::size_t first = 0; first < n; first += block) {
-    double power = 0.0;
-    StateFaults faults{first_non_finite, first_outside, first_density};
-    for (std::size_t a = first; a < std::min(first + block, n); ++a) {
-      const Vec<Dim> start_velocity = f.velocity[a];
-      f.velocity[a] = (start_velocity + dt * f.acceleration[a]) * damping;
-      power += scene_.phase_of(f.phase[a]).particle_mass *
-               dot(solid_acceleration_[a], 0.5 * (start_velocity + f.velocity[a]));
-      f.position[a] += half * f.velocity[a];
-      const double eps = dt * f.density_rate[a] / f.density_mid[a];
-      f.density[a] *= (2.0 + eps) / (2.0 - eps);
-      if (switched) f.alpha[a] = switched_alpha(a, dt);
-      faults.offer(state_fault(a), a);
-    }
-    work_per_block_[first / block] = power;
-    first_non_finite = faults.first_non_finite, first_outside = faults.first_outside;
-    first_density = faults.first_density;
+  // With the kick, the checks of check_state on the new state, in the same pass
+  StateFaults faults = StateFaults::none(n);
+#pragma omp parallel for schedule(static) reduction(lowest : faults)
+  for (std::size_t a = 0; a < n; ++a) {
+    f.velocity[a] = (f.velocity[a] + dt * f.acceleration[a]) * damping;
+    f.position[a] += half * f.velocity[a];
+    const double eps = dt * f.density_rate[a] / f.density_mid[a];
+    f.density[a] *= (2.0 + eps) / (2.0 - eps);
+    if (switched) f.alpha[a] = switched_alpha(a, dt);
+    faults.offer(state_fault(a), a);
   }
-  double work = 0.0; // power of every fluid-solid force, times dt below
-  for (const double power : work_per_block_)
+  // the work of every fluid-solid force over the step, times dt below: the fluid side's power,
+  // summed with the forces (compute_fluid_rates), and the bodies' power
+  double work = 0.0;
+  for (const double power : power_per_chunk_)
     work += power;
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
@@ -592,7 +572,14 @@ typename Solver<Dim>::StateFaults Solver<Dim>::kick_and_drift(double dt) {
     place_particles(scene_.solids, static_cast<int>(b), body, body.velocity);
   }
   boundary_work_ += dt * work;
-  return {first_non_finite, first_outside, first_density};
+  return faults;
+}
+
+// The factor on v^{n+1} of a step of dt: exp(-rate dt) while the settling damps
+template <int Dim>
+double Solver<Dim>::velocity_damping(double dt) const {
+  return time_ + 0.5 * dt < settings_.damping_end_time ? std::exp(-settings_.damping_rate * dt)
+                                                       : 1.0;
 }
 
 // Viscosity switch (Morris & Monaghan 1997): d alpha/dt = -(alpha - alpha_min)/tau + S,
@@ -609,19 +596,13 @@ double Solver<Dim>::switched_alpha(std::size_t a, double dt) const {
 }
 
 template <int Dim>
-typename Solver<Dim>::StateFaults Solver<Dim>::find_state_faults() const {
+StateFaults Solver<Dim>::find_state_faults() const {
   const std::size_t n = scene_.fluid.size();
-  std::size_t first_non_finite = n, first_outside = n, first_density = n;
-#pragma omp parallel for schedule(static)                                                          \
-    reduction(min                                                                                  \
-              : first_non_finite, first_outside, first_density)
-  for (std::size_t a = 0; a < n; ++a) {
-    StateFaults faults{first_non_finite, first_outside, first_density};
+  StateFaults faults = StateFaults::none(n);
+#pragma omp parallel for schedule(static) reduction(lowest : faults)
+  for (std::size_t a = 0; a < n; ++a)
     faults.offer(state_fault(a), a);
-    first_non_finite = faults.first_non_finite, first_outside = faults.first_outside;
-    first_density = faults.first_density;
-  }
-  return {first_non_finite, first_outside, first_density};
+  return faults;
 }
 
 // Stops the run at the first (lowest-index) offending particle of each check, so that the report
@@ -629,11 +610,10 @@ typename Solver<Dim>::StateFaults Solver<Dim>::find_state_faults() const {
 template <int Dim>
 void Solver<Dim>::check_state(const StateFaults& faults) const {
   const std::size_t n = scene_.fluid.size();
-  if (faults.first_non_finite < n)
-    fail_particle(faults.first_non_finite, "has a non-finite position, velocity or density");
-  if (faults.first_outside < n) fail_particle(faults.first_outside, "left the domain");
-  if (faults.first_density < n)
-    fail_particle(faults.first_density, "has a density outside [0.5, 2] rho_0");
+  if (faults.non_finite < n)
+    fail_particle(faults.non_finite, "has a non-finite position, velocity or density");
+  if (faults.outside < n) fail_particle(faults.outside, "left the domain");
+  if (faults.density < n) fail_particle(faults.density, "has a density outside [0.5, 2] rho_0");
   if (step_count_ > 0 && initial_time_step_ > 0.0 && last_time_step_ < 1e-4 * initial_time_step_)
     throw SimulationError(fmt::format("t = {:.6g} s, step {}: the time step collapsed to {:.3g} s "
                                       "(initial {:.3g} s): accelerations are diverging",

@@ -8,6 +8,7 @@
 #include "slamsph/physics/kernel.hpp"
 #include "slamsph/scene/scene.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -21,6 +22,35 @@ namespace slamsph {
 class SimulationError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
+};
+
+/// What is wrong with a fluid particle's state: the first failed check of Solver::check_state.
+enum class StateFault { none, non_finite, outside, density };
+/// The first (lowest-index) fluid particle that fails each check, or n where none does: the
+/// lowest, so that the report does not depend on the threads.
+struct StateFaults {
+  std::size_t non_finite, outside, density;
+  static StateFaults none(std::size_t n) { return {n, n, n}; }
+  void offer(StateFault fault, std::size_t a) {
+    switch (fault) {
+    case StateFault::none:
+      break;
+    case StateFault::non_finite:
+      non_finite = std::min(non_finite, a);
+      break;
+    case StateFault::outside:
+      outside = std::min(outside, a);
+      break;
+    case StateFault::density:
+      density = std::min(density, a);
+      break;
+    }
+  }
+  void merge(const StateFaults& other) {
+    non_finite = std::min(non_finite, other.non_finite);
+    outside = std::min(outside, other.outside);
+    density = std::min(density, other.density);
+  }
 };
 
 template <int Dim>
@@ -97,24 +127,21 @@ public:
 
 private:
   void drift_half(double dt);
-  void evaluate_forces();
+  // dt: the step's, for the power of the fluid-solid forces (0 in evaluate_rates: no step)
+  void evaluate_forces(double dt);
   void build_neighbours();
   void compute_pressure();
   template <bool ApproachingOnly>
-  void compute_fluid_rates();
+  void compute_fluid_rates(double dt);
   template <bool ApproachingOnly>
   void compute_solid_reactions();
   void compute_body_accelerations();
-  // The first (lowest-index) fluid particle that fails each check of check_state, or n
-  enum class StateFault { none, non_finite, outside, density };
-  struct StateFaults {
-    std::size_t first_non_finite, first_outside, first_density;
-    void offer(StateFault fault, std::size_t a);
-  };
   StateFault state_fault(std::size_t a) const;
   StateFaults find_state_faults() const;
   /// Step 3, with the checks of the new state in the same pass.
   StateFaults kick_and_drift(double dt);
+  /// The factor on v^{n+1} of a step of dt (1 once the settling's damping has ended).
+  double velocity_damping(double dt) const;
   double switched_alpha(std::size_t a, double dt) const;
   // 1, or 0 for a phase whose physics.<phase>_wall_viscosity is false: the factor on nu in the
   // boundary viscosity, the same on the fluid side and on the reaction
@@ -160,9 +187,8 @@ private:
   };
   SymmetricPairSums<double> symmetric_double_;
   SymmetricPairSums<float> symmetric_float_;
-  std::vector<Vec<Dim>> solid_acceleration_; // part of F^{n+1/2} from solid particles, per fluid
   double boundary_work_ = 0.0;
-  std::vector<double> work_per_block_; // the kick's partial sums of the fluid-solid power
+  std::vector<double> power_per_chunk_; // the fluid-solid power, per chunk of 256 cells
   bool solids_changed_ = false; // solid particles added, removed or replaced since the last sort
   double max_sound_speed_ = 0.0;
   double time_ = 0.0;
