@@ -26,6 +26,7 @@ public:
       cell_count_total_ *= static_cast<std::size_t>(counts_[d]);
     }
     cell_start_.assign(cell_count_total_ + 1, 0);
+    upper_ = this->upper();
   }
 
   const Vec<Dim>& lower() const { return lower_; }
@@ -34,6 +35,14 @@ public:
     for (int d = 0; d < Dim; ++d)
       u[d] += counts_[d] * cell_size_[d];
     return u;
+  }
+  /// Whether x lies in the box [lower, upper) by comparisons alone (no division): contains(x) up
+  /// to the rounding of the upper edge, for the per-step state check.
+  bool within_bounds(const Vec<Dim>& x) const {
+    bool inside = true;
+    for (int d = 0; d < Dim; ++d)
+      inside = inside && x[d] >= lower_[d] && x[d] < upper_[d]; // false for NaN
+    return inside;
   }
   bool contains(const Vec<Dim>& x) const {
     for (int d = 0; d < Dim; ++d) {
@@ -217,6 +226,7 @@ public:
 
 private:
   Vec<Dim> lower_{};
+  Vec<Dim> upper_{}; // upper(), kept for within_bounds
   std::array<double, Dim> cell_size_{};
   std::array<int, Dim> counts_{};
   std::size_t cell_count_total_ = 0;

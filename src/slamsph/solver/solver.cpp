@@ -530,9 +530,12 @@ template <int Dim>
   for (int d = 0; d < Dim; ++d)
     finite = finite && std::isfinite(f.velocity[a][d]) && std::isfinite(f.position[a][d]);
   if (!finite) return StateFault::non_finite;
-  if (!fluid_grid_.contains(f.position[a])) return StateFault::outside;
-  const double ratio = f.density[a] / scene_.phase_of(f.phase[a]).rest_density;
-  if (ratio < 0.5 || ratio > 2.0) return StateFault::density;
+  // comparisons only (the kick does this for every particle; divisions would cost it a third of
+  // its time): the sort's own check catches a particle on the rounding of the upper edge
+  if (!fluid_grid_.within_bounds(f.position[a])) return StateFault::outside;
+  const double rest_density = scene_.phase_of(f.phase[a]).rest_density;
+  if (f.density[a] < 0.5 * rest_density || f.density[a] > 2.0 * rest_density)
+    return StateFault::density;
   return StateFault::none;
 }
 
