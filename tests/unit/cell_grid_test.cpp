@@ -140,16 +140,10 @@ TEST(CellGrid, SortIsTheStableSortByCellOnAnyNumberOfThreads) {
     std::vector<std::uint32_t> order;
     ASSERT_EQ(grid.sort(scattered, order), scattered.size()) << threads << " threads";
     EXPECT_EQ(order, expected) << threads << " threads";
-    std::vector<std::uint32_t> occupied; // and the list of the cells that hold particles
-    for (std::size_t cell = 0; cell < grid.cell_count(); ++cell) {
-      if (grid.cell_begin(cell) < grid.cell_begin(cell + 1))
-        occupied.push_back(static_cast<std::uint32_t>(cell));
+    for (std::size_t cell = 0; cell < grid.cell_count(); ++cell)
       for (std::uint32_t k = grid.cell_begin(cell); k < grid.cell_begin(cell + 1); ++k)
         ASSERT_EQ(grid.linear_index(grid.cell_coordinates(scattered[order[k]])), cell);
-    }
     ASSERT_EQ(grid.cell_begin(grid.cell_count()), scattered.size());
-    EXPECT_EQ(grid.occupied_cells(), occupied) << threads << " threads";
-    EXPECT_LT(occupied.size(), grid.cell_count()); // the cloud leaves cells empty
   }
   // particles outside the grid: the lowest index is reported, whichever thread meets it
   scattered[4100] = {{0.1, -0.01}};

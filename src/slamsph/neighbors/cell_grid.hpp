@@ -111,7 +111,6 @@ public:
         // cell_start_[c] = the particles of all cells before c; each block's cursor of cell c
         // starts after those of c in the blocks before it
         std::uint32_t total = 0;
-        occupied_cells_.clear();
         for (std::size_t c = 0; c < cell_count_total_; ++c) {
           cell_start_[c] = total;
           for (std::size_t b = 0; b < blocks; ++b) {
@@ -120,7 +119,6 @@ public:
             count = total;
             total += block_count;
           }
-          if (total > cell_start_[c]) occupied_cells_.push_back(static_cast<std::uint32_t>(c));
         }
         cell_start_[cell_count_total_] = total;
       } // implicit barrier
@@ -219,10 +217,6 @@ public:
     }
   }
 
-  /// The cells that hold particles (after a sort), in increasing order.
-  const std::vector<std::uint32_t>& occupied_cells() const {
-    return occupied_cells_;
-  }
   std::size_t cell_count() const {
     return cell_count_total_;
   }
@@ -238,7 +232,6 @@ private:
   std::size_t cell_count_total_ = 0;
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_of_particle_;
-  std::vector<std::uint32_t> occupied_cells_;
   std::vector<std::uint32_t> block_cursor_; // the sort's per-block counts and cursors
 };
 

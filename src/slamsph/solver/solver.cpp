@@ -351,16 +351,14 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     return sums;
   };
 
-  // Cell by cell, over the cells that hold fluid: the stencil ranges of a cell serve all its
-  // particles (the solid grid has the fluid grid's cells). Cells hold very different numbers of
-  // particles, hence the dynamic schedule, in chunks of 256 cells (16 were slower on 2 threads than
-  // the loop over particles: neighbouring particles written by both threads); each particle's sums
-  // do not depend on it. With the forces, the power of the fluid-solid forces over the step to come
-  // (energy budget, method.md §1.10): m_a f^s_a . (v^n + v^{n+1})/2, with v^{n+1} as the kick will
-  // compute it, summed per chunk and the chunks in order, so that the total does not depend on the
-  // threads.
-  const std::vector<std::uint32_t>& occupied = fluid_grid_.occupied_cells();
-  const std::size_t cells = occupied.size();
+  // Cell by cell: the stencil ranges of a cell serve all its particles (the solid grid has the
+  // fluid grid's cells). Cells hold very different numbers of particles, hence the dynamic
+  // schedule, in chunks of 256 cells (16 were slower on 2 threads than the loop over particles:
+  // neighbouring particles written by both threads); each particle's sums do not depend on it.
+  // With the forces, the power of the fluid-solid forces over the step to come (energy budget,
+  // method.md §1.10): m_a f^s_a . (v^n + v^{n+1})/2, with v^{n+1} as the kick will compute it,
+  // summed per chunk and the chunks in order, so that the total does not depend on the threads.
+  const std::size_t cells = fluid_grid_.cell_count();
   constexpr std::size_t chunk = 256;
   const std::size_t chunks = (cells + chunk - 1) / chunk;
   power_per_chunk_.assign(chunks, 0.0);
@@ -368,9 +366,9 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
 #pragma omp parallel for schedule(dynamic) reduction(min : first_too_close, closest_r2)
   for (std::size_t first_cell = 0; first_cell < cells; first_cell += chunk) {
     double power = 0.0;
-    for (std::size_t index = first_cell; index < std::min(first_cell + chunk, cells); ++index) {
-      const std::size_t cell = occupied[index];
+    for (std::size_t cell = first_cell; cell < std::min(first_cell + chunk, cells); ++cell) {
       const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
+      if (fluid_grid_.cell_begin(cell) == cell_end) continue;
       const std::array<int, Dim> centre = fluid_grid_.coordinates_of_cell(cell);
       std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges, solid_ranges;
       int range_count = 0, solid_range_count = 0;
@@ -465,17 +463,14 @@ void Solver<Dim>::compute_solid_reactions() {
   const auto& boundary = settings_.boundary;
   const bool background = has_background_pressure();
 
-  // Cell by cell, as in compute_fluid_rates, over the cells that hold solids (a few per cent of
-  // all: the walls): the fluid ranges of a cell serve all its solids. Chunks of 64 cells, so that
-  // the two threads share the walls' few thousand cells evenly.
-  if (solid_grid_.cell_begin(solid_grid_.cell_count()) != s.size())
+  // Cell by cell, as in compute_fluid_rates: the fluid ranges of a cell serve all its solids.
+  const std::size_t cells = solid_grid_.cell_count();
+  if (solid_grid_.cell_begin(cells) != s.size())
     throw std::logic_error("the solid particles changed since they were last sorted");
-  const std::vector<std::uint32_t>& occupied = solid_grid_.occupied_cells();
-  const std::size_t cells = occupied.size();
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::size_t index = 0; index < cells; ++index) {
-    const std::size_t cell = occupied[index];
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t cell = 0; cell < cells; ++cell) {
     const std::uint32_t cell_end = solid_grid_.cell_begin(cell + 1);
+    if (solid_grid_.cell_begin(cell) == cell_end) continue;
     std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges;
     int range_count = 0;
     fluid_grid_.for_each_neighbour_range_of_cell(
