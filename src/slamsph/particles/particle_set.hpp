@@ -44,11 +44,9 @@ struct FluidParticles {
     id.push_back(static_cast<std::uint32_t>(id.size()));
   }
 
-  /// Applies new[i] = old[order[i]] to every field.
-  void reorder(const std::vector<std::uint32_t>& order, std::vector<Vec<Dim>>& vec_scratch,
-               std::vector<double>& scalar_scratch);
-  /// The same for the fields that the force pass reads: all but `acceleration`, `density_rate`
-  /// and `pressure`, which it overwrites for every particle and which are left in the old order.
+  /// Applies new[i] = old[order[i]] to the fields that the force pass reads: all but
+  /// `acceleration`, `density_rate` and `pressure`, which it overwrites for every particle and
+  /// which are left in the old order.
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
                               std::vector<Vec<Dim>>& vec_scratch,
                               std::vector<double>& scalar_scratch);
@@ -86,9 +84,9 @@ struct SolidParticles {
     id.push_back(static_cast<std::uint32_t>(id.size()));
   }
 
-  void reorder(const std::vector<std::uint32_t>& order, std::vector<Vec<Dim>>& vec_scratch,
-               std::vector<double>& scalar_scratch);
-  /// The same for all but `force`, which the reactions overwrite for every particle.
+
+  /// Applies new[i] = old[order[i]] to all fields but `force`, which the reactions overwrite
+  /// for every particle.
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
                               std::vector<Vec<Dim>>& vec_scratch,
                               std::vector<double>& scalar_scratch);
@@ -142,15 +140,6 @@ void FluidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t
 }
 
 template <int Dim>
-void FluidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
-                                  std::vector<Vec<Dim>>& vs, std::vector<double>& ss) {
-  reorder_for_force_pass(order, vs, ss);
-  detail::permute(acceleration, order, vs);
-  detail::permute(density_rate, order, ss);
-  detail::permute(pressure, order, ss);
-}
-
-template <int Dim>
 void FluidParticles<Dim>::shrink_to_fit() {
   position.shrink_to_fit(), velocity.shrink_to_fit(), velocity_predicted.shrink_to_fit();
   acceleration.shrink_to_fit(), density.shrink_to_fit(), density_mid.shrink_to_fit();
@@ -169,13 +158,6 @@ void SolidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t
   detail::permute(density, order, ss);
   detail::permute(body, order);
   detail::permute(id, order);
-}
-
-template <int Dim>
-void SolidParticles<Dim>::reorder(const std::vector<std::uint32_t>& order,
-                                  std::vector<Vec<Dim>>& vs, std::vector<double>& ss) {
-  reorder_for_force_pass(order, vs, ss);
-  detail::permute(force, order, vs);
 }
 
 template <int Dim>
