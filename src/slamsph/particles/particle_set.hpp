@@ -84,7 +84,6 @@ struct SolidParticles {
     id.push_back(static_cast<std::uint32_t>(id.size()));
   }
 
-
   /// Applies new[i] = old[order[i]] to all fields but `force`, which the reactions overwrite
   /// for every particle.
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
