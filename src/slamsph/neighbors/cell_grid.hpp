@@ -45,11 +45,8 @@ public:
     return inside;
   }
   bool contains(const Vec<Dim>& x) const {
-    for (int d = 0; d < Dim; ++d) {
-      const double s = (x[d] - lower_[d]) / cell_size_[d];
-      if (!(s >= 0.0 && s < counts_[d])) return false; // also false for NaN
-    }
-    return true;
+    std::array<int, Dim> cell;
+    return coordinates_inside(x, cell);
   }
 
   std::array<int, Dim> cell_coordinates(const Vec<Dim>& x) const {
@@ -60,7 +57,8 @@ public:
     }
     return cell;
   }
-  /// contains(x) and, if so, cell_coordinates(x) in `cell`, with one division per axis.
+  /// Whether x lies in the grid, (x - lower) / cell size in [0, counts) on every axis (contains),
+  /// and if so its cell_coordinates(x) in `cell`: one division per axis for both.
   bool coordinates_inside(const Vec<Dim>& x, std::array<int, Dim>& cell) const {
     std::array<int, Dim> inside{};
     for (int d = 0; d < Dim; ++d) {

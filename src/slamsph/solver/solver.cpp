@@ -427,7 +427,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
         f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
         f.density_rate[a] = pair_sums.density_rate;
         if (solid_range_count > 0) {
-          const Vec<Dim> end_velocity = (f.velocity[a] + dt * f.acceleration[a]) * damping;
+          const Vec<Dim> end_velocity = kicked_velocity(a, dt, damping);
           power += mass[phase_a] * dot(solid_acceleration, 0.5 * (f.velocity[a] + end_velocity));
         }
       }
@@ -530,8 +530,8 @@ template <int Dim>
   for (int d = 0; d < Dim; ++d)
     finite = finite && std::isfinite(f.velocity[a][d]) && std::isfinite(f.position[a][d]);
   if (!finite) return StateFault::non_finite;
-  // comparisons only (the kick does this for every particle; divisions would cost it a third of
-  // its time): the sort's own check catches a particle on the rounding of the upper edge
+  // comparisons only (the kick does this for every particle, and 3 divisions here were more than
+  // its own 2): the sort's own check catches a particle on the rounding of the upper edge
   if (!fluid_grid_.within_bounds(f.position[a])) return StateFault::outside;
   const double rest_density = scene_.phase_of(f.phase[a]).rest_density;
   if (f.density[a] < 0.5 * rest_density || f.density[a] > 2.0 * rest_density)
@@ -552,7 +552,7 @@ StateFaults Solver<Dim>::kick_and_drift(double dt) {
   StateFaults faults = StateFaults::none(n);
 #pragma omp parallel for schedule(static) reduction(lowest : faults)
   for (std::size_t a = 0; a < n; ++a) {
-    f.velocity[a] = (f.velocity[a] + dt * f.acceleration[a]) * damping;
+    f.velocity[a] = kicked_velocity(a, dt, damping);
     f.position[a] += half * f.velocity[a];
     const double eps = dt * f.density_rate[a] / f.density_mid[a];
     f.density[a] *= (2.0 + eps) / (2.0 - eps);

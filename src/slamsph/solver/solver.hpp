@@ -142,6 +142,11 @@ private:
   StateFaults kick_and_drift(double dt);
   /// The factor on v^{n+1} of a step of dt (1 once the settling's damping has ended).
   double velocity_damping(double dt) const;
+  /// v^{n+1} = (v^n + dt F) damping of fluid particle a: the kick's, and the one the fluid-solid
+  /// power of compute_fluid_rates is evaluated with, so that the two agree bit for bit.
+  Vec<Dim> kicked_velocity(std::size_t a, double dt, double damping) const {
+    return (scene_.fluid.velocity[a] + dt * scene_.fluid.acceleration[a]) * damping;
+  }
   double switched_alpha(std::size_t a, double dt) const;
   // 1, or 0 for a phase whose physics.<phase>_wall_viscosity is false: the factor on nu in the
   // boundary viscosity, the same on the fluid side and on the reaction
