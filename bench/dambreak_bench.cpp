@@ -155,9 +155,20 @@ int main(int argc, char** argv) {
         const auto& scene = solver.scene();
         const std::size_t fluid = scene.fluid.size();
         const std::size_t total = fluid + scene.solids.size();
+        // the tank's reactions as a run computes them: for the steps that end on a timeseries
+        // row (the row at the start is written)
+        const double start_time = solver.time();
+        std::uint64_t rows_written = 1;
+        const auto row_due_at = [&](double t) {
+          return t >= start_time + static_cast<double>(rows_written) * c.output_interval - 1e-12;
+        };
         const auto start = std::chrono::steady_clock::now();
-        for (int n = 0; n < steps; ++n)
-          solver.step(solver.next_time_step());
+        for (int n = 0; n < steps; ++n) {
+          const double dt = solver.next_time_step();
+          solver.set_tank_reactions(row_due_at(solver.time() + dt));
+          solver.step(dt);
+          if (row_due_at(solver.time())) ++rows_written;
+        }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double fluid_rate = static_cast<double>(fluid) * steps / seconds;

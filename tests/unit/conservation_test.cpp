@@ -205,3 +205,52 @@ TEST_P(PhaseSlip, RemovesOnlyThatPhasesBoundaryViscosity) {
 }
 
 INSTANTIATE_TEST_SUITE_P(WallViscosity, PhaseSlip, ::testing::Values(Phase::air, Phase::water));
+
+TEST(TankReactions, SkippingThemLeavesTheMotionAndTheBodiesForcesUnchanged) {
+  // Between the output rows a run skips the reactions on the tank's particles (nothing reads
+  // them, and nothing moves the tank). The fluid, the plate and the plate particles' reactions
+  // must come out bit for bit as with every reaction computed, the skipped ones must read as NaN
+  // (not as a stale value), and the step that computes them again must give the same values.
+  const Case c = plate_near_water();
+  Scene<2> scene = with_random_fluid_velocities(build_scene(c), 5);
+  scene.bodies[0].velocity = {0.0, -1.0};
+  SolverSettings<2> settings = solver_settings(c);
+  settings.start_time = 0.0; // released: the plate moves
+  Solver<2> every_step(scene, settings);
+  Solver<2> skipping(std::move(scene), settings);
+  skipping.set_tank_reactions(false);
+  for (int step = 0; step < 3; ++step) {
+    const double dt = every_step.next_time_step();
+    ASSERT_EQ(dt, skipping.next_time_step());
+    every_step.step(dt);
+    skipping.step(dt);
+  }
+  const auto& all = every_step.scene();
+  const auto& some = skipping.scene();
+  ASSERT_EQ(all.fluid.position, some.fluid.position);
+  EXPECT_EQ(all.fluid.velocity, some.fluid.velocity);
+  EXPECT_EQ(all.fluid.density, some.fluid.density);
+  EXPECT_EQ(all.bodies[0].position, some.bodies[0].position);
+  EXPECT_EQ(all.bodies[0].velocity, some.bodies[0].velocity);
+  EXPECT_EQ(all.bodies[0].fluid_force, some.bodies[0].fluid_force);
+  ASSERT_NE(all.bodies[0].fluid_force, Vec2{}) << "the plate is in contact: not vacuous";
+  std::size_t tank_particles = 0;
+  for (std::size_t k = 0; k < all.solids.size(); ++k) {
+    if (all.solids.body[k] >= 0) {
+      EXPECT_EQ(all.solids.force[k], some.solids.force[k]) << "plate particle " << k;
+    } else {
+      ++tank_particles;
+      EXPECT_TRUE(std::isnan(some.solids.force[k][0]) && std::isnan(some.solids.force[k][1]))
+          << "tank particle " << k;
+    }
+  }
+  ASSERT_GT(tank_particles, 0u);
+  skipping.set_tank_reactions(true);
+  const double dt = every_step.next_time_step();
+  every_step.step(dt);
+  skipping.step(dt);
+  EXPECT_EQ(all.solids.force, some.solids.force);
+  const test::ReactionBalance balance = test::reaction_balance(some, settings.gravity);
+  EXPECT_GT(balance.scale, 1.0);
+  EXPECT_LT(norm(balance.residual), 1e-10 * balance.scale);
+}

@@ -300,8 +300,18 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     saved.wall_seconds = state.wall_seconds + progress.seconds_since_start();
     write_checkpoint(checkpoint_path, fingerprint, solver, saved, result.events);
   };
+  // whether output number `written` of an interval is due at time t
+  auto due_at = [&](double t, double interval, std::uint64_t written) {
+    return t >= start + static_cast<double>(written) * interval - 1e-12;
+  };
   auto due = [&](double interval, std::uint64_t written) {
-    return solver.time() >= start + static_cast<double>(written) * interval - 1e-12;
+    return due_at(solver.time(), interval, written);
+  };
+  // whether record_outputs reads the fluid (and the tank's reactions) at time t
+  auto fluid_read_at = [&](double t) {
+    return due_at(t, c.output_interval, state.rows_written) ||
+           (c.snapshot_interval > 0 && due_at(t, c.snapshot_interval, state.frames_written)) ||
+           (!state.release_recorded && t >= 0.0);
   };
 
   auto record_outputs = [&] {
@@ -346,7 +356,11 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         result.interrupted_by = stop_signal;
         break;
       }
-      solver.step(solver.next_time_step());
+      const double dt = solver.next_time_step();
+      // the tank's reactions only for a step whose end state is recorded (solver.time() + dt is
+      // the time the step ends at, to the bit)
+      solver.set_tank_reactions(fluid_read_at(solver.time() + dt));
+      solver.step(dt);
       state.closest_solid = std::min(state.closest_solid, solver.closest_solid_distance());
       if (has_plate && !scene.bodies[0].held) {
         // Velocity and gap are at t^{n+1}; acceleration and forces at the mid-step t^{n+1/2}.

@@ -464,13 +464,28 @@ void Solver<Dim>::compute_solid_reactions() {
   const bool background = has_background_pressure();
 
   // Cell by cell, as in compute_fluid_rates: the fluid ranges of a cell serve all its solids.
+  // Without the tank's reactions (set_tank_reactions), only the bodies' particles have theirs.
   const std::size_t cells = solid_grid_.cell_count();
   if (solid_grid_.cell_begin(cells) != s.size())
     throw std::logic_error("the solid particles changed since they were last sorted");
+  const bool tank_reactions = tank_reactions_;
+  const auto reaction_wanted = [&](std::size_t k) { return tank_reactions || s.body[k] >= 0; };
+  Vec<Dim> not_computed;
+  for (int d = 0; d < Dim; ++d)
+    not_computed[d] = std::numeric_limits<double>::quiet_NaN();
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t cell = 0; cell < cells; ++cell) {
     const std::uint32_t cell_end = solid_grid_.cell_begin(cell + 1);
     if (solid_grid_.cell_begin(cell) == cell_end) continue;
+    bool any_wanted = false;
+    for (std::size_t k = solid_grid_.cell_begin(cell); k < cell_end; ++k) {
+      if (reaction_wanted(k)) {
+        any_wanted = true;
+      } else {
+        s.force[k] = not_computed;
+      }
+    }
+    if (!any_wanted) continue;
     std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges;
     int range_count = 0;
     fluid_grid_.for_each_neighbour_range_of_cell(
@@ -478,6 +493,7 @@ void Solver<Dim>::compute_solid_reactions() {
           if (begin < end) ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
         });
     for (std::size_t k = solid_grid_.cell_begin(cell); k < cell_end; ++k) {
+      if (!reaction_wanted(k)) continue;
       const Vec<Dim> x_k = s.position[k];
       const Vec<Dim> v_k = s.velocity[k];
       Vec<Dim> force{};

@@ -105,6 +105,11 @@ public:
   Scene<Dim>& scene() { return scene_; }
   const SolverSettings<Dim>& settings() const { return settings_; }
   const WendlandC2<Dim>& kernel() const { return kernel_; }
+  /// Whether the steps from now on compute the fluid's force on each tank particle (its
+  /// SolidParticles::force; NaN where not computed). The bodies' particles always have theirs:
+  /// they move the bodies. A run turns it on only for the steps whose end state it records.
+  void set_tank_reactions(bool wanted) { tank_reactions_ = wanted; }
+  bool tank_reactions() const { return tank_reactions_; }
   /// Smallest fluid-solid particle distance of the last force pass (infinity if none in range).
   double closest_solid_distance() const { return closest_solid_distance_; }
   /// Work done on the fluid and the bodies by the fluid-solid pair forces (boundary force, hard
@@ -195,6 +200,7 @@ private:
   double boundary_work_ = 0.0;
   std::vector<double> power_per_chunk_; // the fluid-solid power, per chunk of 256 cells
   bool solids_changed_ = false; // solid particles added, removed or replaced since the last sort
+  bool tank_reactions_ = true;  // set_tank_reactions
   double max_sound_speed_ = 0.0;
   double time_ = 0.0;
   double last_time_step_ = 0.0;
