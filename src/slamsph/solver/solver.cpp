@@ -79,8 +79,9 @@ double Solver<Dim>::next_time_step() const {
   const double h = settings_.smoothing_length;
   double dt = settings_.cfl * h / max_sound_speed_;
   if (settings_.acceleration_factor > 0.0) {
-    double max_acceleration = 0.0;
+    double max_acceleration = 0.0; // a maximum: the same for any thread count
     const auto& acc = scene_.fluid.acceleration;
+#pragma omp parallel for schedule(static) reduction(max : max_acceleration)
     for (std::size_t a = 0; a < acc.size(); ++a)
       max_acceleration = std::max(max_acceleration, dot(acc[a], acc[a]));
     max_acceleration = std::sqrt(max_acceleration);
@@ -383,12 +384,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
               solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
           });
       for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
-        const Vec<Dim> x_a = f.position[a];
-        const Vec<Dim> v_a = f.velocity_predicted[a];
-        const double rho_a = f.density_mid[a];
         const int phase_a = static_cast<int>(f.phase[a]);
-        const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
-
         FluidPairSums<Dim> pair_sums;
         if (symmetric) {
           pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
@@ -402,7 +398,14 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
                                                          ranges.data(), range_count);
         }
 
+        // the fluid-solid terms, where the cell has solid neighbours (what they read of a is
+        // loaded only there: most cells have none)
         Vec<Dim> solid_acceleration{};
+        const Vec<Dim> x_a = solid_range_count > 0 ? f.position[a] : Vec<Dim>{};
+        const Vec<Dim> v_a = solid_range_count > 0 ? f.velocity_predicted[a] : Vec<Dim>{};
+        const double rho_a = solid_range_count > 0 ? f.density_mid[a] : 0.0;
+        const double wall_nu_a =
+            solid_range_count > 0 ? f.alpha[a] * wall_nu_per_alpha[phase_a] : 0.0;
         for (int range = 0; range < solid_range_count; ++range)
           for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
                k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
