@@ -79,8 +79,9 @@ public:
   /// Stable counting sort by cell: order[new] = old. Afterwards, once the caller has reordered its
   /// arrays with `order`, cell c holds the particles [cell_start[c], cell_start[c+1]). Returns the
   /// lowest index of a particle outside the grid (sorted into the first cell), or n if none.
-  /// The threads count and place contiguous blocks of particles, the blocks in order: a stable
-  /// sort has one result, so `order` does not depend on the thread count.
+  /// The threads count and place contiguous blocks of particles, the blocks in order, and take
+  /// the prefix over cells in contiguous ranges of cells: a stable sort has one result, so `order`
+  /// does not depend on the thread count.
   [[nodiscard]] std::size_t sort(const std::vector<Vec<Dim>>& positions,
                                  std::vector<std::uint32_t>& order) {
     const std::size_t n = positions.size();
@@ -93,8 +94,12 @@ public:
       const std::size_t block = static_cast<std::size_t>(omp_get_thread_num());
       const std::size_t begin = n * block / blocks, end = n * (block + 1) / blocks;
 #pragma omp single
-      block_cursor_.assign(blocks * cell_count_total_, 0u); // [block][cell]: counts, then cursors
+      {
+        block_cursor_.resize(blocks * cell_count_total_); // [block][cell]: counts, then cursors
+        block_total_.resize(blocks);
+      } // implicit barrier
       std::uint32_t* cursor = block_cursor_.data() + block * cell_count_total_;
+      std::fill(cursor, cursor + cell_count_total_, 0u);
       for (std::size_t i = begin; i < end; ++i) {
         std::array<int, Dim> coordinates{}; // the first cell for a particle outside
         if (!coordinates_inside(positions[i], coordinates))
@@ -104,22 +109,31 @@ public:
         ++cursor[cell];
       }
 #pragma omp barrier
-#pragma omp single
-      {
-        // cell_start_[c] = the particles of all cells before c; each block's cursor of cell c
-        // starts after those of c in the blocks before it
-        std::uint32_t total = 0;
-        for (std::size_t c = 0; c < cell_count_total_; ++c) {
-          cell_start_[c] = total;
-          for (std::size_t b = 0; b < blocks; ++b) {
-            std::uint32_t& count = block_cursor_[b * cell_count_total_ + c];
-            const std::uint32_t block_count = count;
-            count = total;
-            total += block_count;
-          }
+      // cell_start_[c] = the particles of all cells before c; each block's cursor of cell c
+      // starts after those of c in the blocks before it. Each thread takes a contiguous range of
+      // cells: its particles first, then, after those of the ranges before it, the prefix.
+      const std::size_t cells_begin = cell_count_total_ * block / blocks;
+      const std::size_t cells_end = cell_count_total_ * (block + 1) / blocks;
+      std::uint32_t range_total = 0;
+      for (std::size_t c = cells_begin; c < cells_end; ++c)
+        for (std::size_t b = 0; b < blocks; ++b)
+          range_total += block_cursor_[b * cell_count_total_ + c];
+      block_total_[block] = range_total;
+#pragma omp barrier
+      std::uint32_t total = 0;
+      for (std::size_t b = 0; b < block; ++b)
+        total += block_total_[b];
+      for (std::size_t c = cells_begin; c < cells_end; ++c) {
+        cell_start_[c] = total;
+        for (std::size_t b = 0; b < blocks; ++b) {
+          std::uint32_t& count = block_cursor_[b * cell_count_total_ + c];
+          const std::uint32_t block_count = count;
+          count = total;
+          total += block_count;
         }
-        cell_start_[cell_count_total_] = total;
-      } // implicit barrier
+      }
+      if (block + 1 == blocks) cell_start_[cell_count_total_] = total;
+#pragma omp barrier
       for (std::size_t i = begin; i < end; ++i)
         order[cursor[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
     }
@@ -231,6 +245,7 @@ private:
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_of_particle_;
   std::vector<std::uint32_t> block_cursor_; // the sort's per-block counts and cursors
+  std::vector<std::uint32_t> block_total_;  // the sort's particles per thread's range of cells
 };
 
 } // namespace slamsph
