@@ -8,6 +8,10 @@
 
 namespace slamsph {
 
+// The terms are always inlined: they sit in the fluid-solid pair loops, where a call returning a
+// Vec through memory cost a store-forwarding stall per pair (the build contracts no operation into
+// an FMA, so inlining rounds alike).
+
 struct BoundaryTermConstants {
   double coefficient;            // 0.02 in B_ak = 0.02 c_a^2 / (m_a + m_k)
   double smoothing_length;       // h (the same for fluid and boundary, paper)
@@ -20,8 +24,9 @@ struct BoundaryTermConstants {
 // Boundary force (paper eq. 9): f_ak = m_k B_ak W_hat(r/h) x_ak / r^2, B_ak = 0.02 c_a^2/(m_a +
 // m_k)
 template <int Dim>
-Vec<Dim> boundary_force(const BoundaryTermConstants& k, double sound_speed_a, double mass_a,
-                        double mass_k, const Vec<Dim>& x_ak, double r) {
+[[gnu::always_inline]] inline Vec<Dim>
+boundary_force(const BoundaryTermConstants& k, double sound_speed_a, double mass_a, double mass_k,
+               const Vec<Dim>& x_ak, double r) {
   const double strength = k.coefficient * sound_speed_a * sound_speed_a / (mass_a + mass_k);
   const double r_safe = std::max(r, k.r_min);
   return (mass_k * strength * boundary_force_shape(r / k.smoothing_length) / (r_safe * r_safe)) *
@@ -32,8 +37,9 @@ Vec<Dim> boundary_force(const BoundaryTermConstants& k, double sound_speed_a, do
 // repulsion inside r_c, f_ak = D [(r_c/r)^12 - 1] x_ak / r^2 for r < r_c, D = coefficient c_a^2.
 // Zero and continuous at r_c; a central pair force, so momentum and energy are kept.
 template <int Dim>
-Vec<Dim> boundary_core_force(const BoundaryTermConstants& k, double sound_speed_a,
-                             const Vec<Dim>& x_ak, double r) {
+[[gnu::always_inline]] inline Vec<Dim> boundary_core_force(const BoundaryTermConstants& k,
+                                                           double sound_speed_a,
+                                                           const Vec<Dim>& x_ak, double r) {
   if (r >= k.core_radius) return {};
   const double r_safe = std::max(r, k.r_min);
   const double ratio_squared = (k.core_radius / r_safe) * (k.core_radius / r_safe);
@@ -47,9 +53,10 @@ Vec<Dim> boundary_core_force(const BoundaryTermConstants& k, double sound_speed_
 // k enters the pressure term (paper eq. 3) as a fluid particle of volume V_k at pressure P_bg:
 // f_ak = -V_k (P_bg + P_bg) / rho_a grad_a W_ak, a repulsion; the solid receives -m_a f_ak.
 template <int Dim>
-Vec<Dim> boundary_background_force(const BoundaryTermConstants& k, const WendlandC2<Dim>& kernel,
-                                   double background_pressure, double density_a,
-                                   const Vec<Dim>& x_ak, double r) {
+[[gnu::always_inline]] inline Vec<Dim>
+boundary_background_force(const BoundaryTermConstants& k, const WendlandC2<Dim>& kernel,
+                          double background_pressure, double density_a, const Vec<Dim>& x_ak,
+                          double r) {
   return (-k.carried_volume * 2.0 * background_pressure / density_a * kernel.gradient_factor(r)) *
          x_ak;
 }
@@ -92,9 +99,10 @@ inline double wall_carried_volume(const WendlandC2<2>& kernel, double fluid_spac
 // [nu/rho]_ak = 4 nu_a / (rho_a + rho_k);  Pi_ak = -8 [nu/rho]_ak (v_ak . x_ak)/(r h);
 // f_ak = -m_k Pi_ak grad_a W_ak
 template <int Dim>
-Vec<Dim> boundary_viscous_force(const BoundaryTermConstants& k, const WendlandC2<Dim>& kernel,
-                                double nu_a, double density_a, double density_k, double mass_k,
-                                const Vec<Dim>& x_ak, const Vec<Dim>& v_ak, double r) {
+[[gnu::always_inline]] inline Vec<Dim>
+boundary_viscous_force(const BoundaryTermConstants& k, const WendlandC2<Dim>& kernel, double nu_a,
+                       double density_a, double density_k, double mass_k, const Vec<Dim>& x_ak,
+                       const Vec<Dim>& v_ak, double r) {
   const double viscosity_ratio = 4.0 * nu_a / (density_a + density_k);
   const double r_safe = std::max(r, k.r_min);
   const double pi_ak = -8.0 * viscosity_ratio * dot(v_ak, x_ak) / (r_safe * k.smoothing_length);
