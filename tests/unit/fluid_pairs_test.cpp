@@ -268,6 +268,33 @@ TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {
   }
 }
 
+TEST(FluidPairs, GroupsBeyondTheSupportAreSkippedAndNoOtherIs) {
+  // A strip 80 particles long, about 0.35 h apart along x: for most particles most groups of 8 lie
+  // wholly beyond 2h (the gather skips them), and the groups at the edge of the support have some
+  // lanes inside and some outside. Every sum must still be its term-by-term sum: a group skipped
+  // with a neighbour in it would leave out a whole term.
+  Cloud c = make_cloud(80, 31);
+  std::mt19937 random(37);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (std::size_t i = 0; i < c.position.size(); ++i)
+    c.position[i] = {{h * (0.35 * static_cast<double>(i) + 0.3 * unit(random)),
+                      0.3 * h * unit(random)}};
+  const std::vector<CandidateRange> ranges{{0, 80}};
+  std::size_t groups = 0, groups_beyond = 0;
+  for (std::size_t a = 0; a < c.position.size(); ++a)
+    for (std::size_t group = 0; group < 80; group += 8, ++groups) {
+      bool beyond = true;
+      for (std::size_t b = group; b < group + 8; ++b)
+        beyond = beyond && norm(c.position[a] - c.position[b]) >= 2.0 * h;
+      groups_beyond += beyond ? 1 : 0;
+    }
+  ASSERT_GT(groups_beyond, groups / 2) << "most groups must lie beyond the support";
+  for (const bool approaching_only : {false, true}) {
+    expect_sums_match(c, ranges, approaching_only);
+    expect_sums_match(c, ranges, approaching_only, 0.0, true);
+  }
+}
+
 namespace {
 
 // The cloud with every field but the positions rounded to float and back.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 // The sum is compiled for x86-64-v4 (AVX-512), v3 (AVX2) and the baseline, and the loader picks
@@ -140,11 +141,39 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   using InPlace = std::conditional_t<Symmetric, ReactionsTo<Reactions::to_accumulators>,
                                      ReactionsTo<Reactions::none>>;
 
+  // Whether any of the `lanes` candidates from `group` on lies within 2h (1 + 1e-4) of a, by
+  // x_ab in double as the pair terms form it. In the gather form a group with none is skipped: it
+  // adds exactly nothing. Beyond that radius the kernel's s = 1 - r/(2h) is negative in every
+  // lane, in double and in float (r, rounded to Real, and r/(2h) are within 1e-6 of exact), so
+  // grad_a W_ab = 0 and every term is +0 or -0; a running sum starts at +0 and so is never -0,
+  // and adding a zero leaves it unchanged to the bit. About 30 % of the gather's groups of 8 lie
+  // entirely beyond the support; of the symmetric form's groups of 16, whose ranges start after
+  // a, 4 %: too few to pay for the test (docs/performance.md).
+  constexpr bool skip_far_groups = !Symmetric;
+  const double skip_radius = 1.0001 * kernel.support_radius();
+  const double skip_radius_squared = skip_radius * skip_radius;
+  const auto any_near = [&](std::size_t group) __attribute__((always_inline)) {
+    if constexpr (!skip_far_groups) return true;
+    double closest_squared = std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(min : closest_squared)
+    for (int lane = 0; lane < lanes; ++lane) {
+      const std::size_t b = group + static_cast<std::size_t>(lane);
+      double r_squared = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        const double x_ab = x_a[d] - position[b][d];
+        r_squared += x_ab * x_ab;
+      }
+      closest_squared = std::min(closest_squared, r_squared);
+    }
+    return closest_squared < skip_radius_squared;
+  };
+
   const std::size_t n = fields.count;
   for (int range = 0; range < range_count; ++range) {
     const std::size_t end = ranges[range].end;
     std::size_t first = ranges[range].begin; // 64-bit indices: the loads are seen as contiguous
     for (; first + lanes <= end; first += lanes) {
+      if (!any_near(first)) continue;
 #pragma omp simd
       for (int lane = 0; lane < lanes; ++lane)
         add_pair(lane, first + static_cast<std::size_t>(lane), Real(1), InPlace{});
@@ -154,6 +183,7 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
       // The range's last, partial group, as the `lanes` particles that end where the range
       // ends (or start at 0): contiguous loads, and the lanes outside [first, end) count zero.
       const std::size_t group = std::min<std::size_t>(end >= lanes ? end - lanes : 0, n - lanes);
+      if (!any_near(group)) continue;
       const int lane_first = static_cast<int>(first - group);
       const int lane_end = static_cast<int>(end - group);
       // In the symmetric form b's terms are added in place where no other thread may be
