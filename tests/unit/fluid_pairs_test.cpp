@@ -277,8 +277,8 @@ TEST(FluidPairs, GroupsBeyondTheSupportAreSkippedAndNoOtherIs) {
   std::mt19937 random(37);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (std::size_t i = 0; i < c.position.size(); ++i)
-    c.position[i] = {{h * (0.35 * static_cast<double>(i) + 0.3 * unit(random)),
-                      0.3 * h * unit(random)}};
+    c.position[i] = {
+        {h * (0.35 * static_cast<double>(i) + 0.3 * unit(random)), 0.3 * h * unit(random)}};
   const std::vector<CandidateRange> ranges{{0, 80}};
   std::size_t groups = 0, groups_beyond = 0;
   for (std::size_t a = 0; a < c.position.size(); ++a)
