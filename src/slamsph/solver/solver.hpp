@@ -105,11 +105,11 @@ public:
   Scene<Dim>& scene() { return scene_; }
   const SolverSettings<Dim>& settings() const { return settings_; }
   const WendlandC2<Dim>& kernel() const { return kernel_; }
-  /// Whether the steps from now on compute the fluid's force on each tank particle (its
-  /// SolidParticles::force; NaN where not computed). The bodies' particles always have theirs:
-  /// they move the bodies. A run turns it on only for the steps whose end state it records.
+  /// Whether the steps from now on compute the fluid's force on each solid particle of no body
+  /// (the tank; the dam-break gate) in SolidParticles::force, NaN where not computed. The bodies'
+  /// particles always have theirs: they move the bodies. A run turns it on only for the steps
+  /// whose end state it records.
   void set_tank_reactions(bool wanted) { tank_reactions_ = wanted; }
-  bool tank_reactions() const { return tank_reactions_; }
   /// Smallest fluid-solid particle distance of the last force pass (infinity if none in range).
   double closest_solid_distance() const { return closest_solid_distance_; }
   /// Work done on the fluid and the bodies by the fluid-solid pair forces (boundary force, hard
