@@ -153,19 +153,31 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   const double skip_radius = 1.0001 * kernel.support_radius();
   const double skip_radius_squared = skip_radius * skip_radius;
   const auto any_near = [&](std::size_t group) __attribute__((always_inline)) {
-    if constexpr (!skip_far_groups) return true;
-    double closest_squared = std::numeric_limits<double>::infinity();
+    if constexpr (!skip_far_groups) {
+      return true;
+    } else {
+      double closest_squared = std::numeric_limits<double>::infinity();
+      // (clang, which builds only the fuzz target, does not vectorise this minimum and says so;
+      // GCC does, and the measured gain is GCC's)
+#if defined(__clang__)
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wpass-failed"
+#endif
 #pragma omp simd reduction(min : closest_squared)
-    for (int lane = 0; lane < lanes; ++lane) {
-      const std::size_t b = group + static_cast<std::size_t>(lane);
-      double r_squared = 0.0;
-      for (int d = 0; d < Dim; ++d) {
-        const double x_ab = x_a[d] - position[b][d];
-        r_squared += x_ab * x_ab;
+      for (int lane = 0; lane < lanes; ++lane) {
+        const std::size_t b = group + static_cast<std::size_t>(lane);
+        double r_squared = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double x_ab = x_a[d] - position[b][d];
+          r_squared += x_ab * x_ab;
+        }
+        closest_squared = std::min(closest_squared, r_squared);
       }
-      closest_squared = std::min(closest_squared, r_squared);
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
+      return closest_squared < skip_radius_squared;
     }
-    return closest_squared < skip_radius_squared;
   };
 
   const std::size_t n = fields.count;
