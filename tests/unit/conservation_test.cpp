@@ -70,6 +70,19 @@ Scene<2> with_random_fluid_velocities(Scene<2> scene, unsigned seed) {
   return scene;
 }
 
+// plate_near_water with random fluid velocities and the plate released, moving down at 1 m/s.
+struct ReleasedPlate {
+  Scene<2> scene;
+  SolverSettings<2> settings;
+};
+ReleasedPlate released_plate_near_water(unsigned seed) {
+  const Case c = plate_near_water();
+  ReleasedPlate released{with_random_fluid_velocities(build_scene(c), seed), solver_settings(c)};
+  released.scene.bodies[0].velocity = {0.0, -1.0};
+  released.settings.start_time = 0.0; // released: the plate moves
+  return released;
+}
+
 double momentum_scale(const Scene<2>& scene) {
   double s = 0.0;
   for (std::size_t a = 0; a < scene.fluid.size(); ++a)
@@ -149,11 +162,7 @@ TEST_P(FluidSolid, PairForcesAreEqualAndOpposite) {
   // from solids equals minus the sum of the reactions on the solid particles, with and without
   // the boundary viscosity on air or on water (physics.air_wall_viscosity and
   // physics.water_wall_viscosity, docs/method.md C18 and C20).
-  const Case c = plate_near_water();
-  Scene<2> scene = with_random_fluid_velocities(build_scene(c), 7);
-  scene.bodies[0].velocity = {0.0, -1.0};
-  SolverSettings<2> settings = solver_settings(c);
-  settings.start_time = 0.0; // released: the plate moves
+  auto [scene, settings] = released_plate_near_water(7);
   settings.air_wall_viscosity = GetParam().first;
   settings.water_wall_viscosity = GetParam().second;
   Solver<2> solver(std::move(scene), settings);
@@ -211,11 +220,7 @@ TEST(TankReactions, SkippingThemLeavesTheMotionAndTheBodiesForcesUnchanged) {
   // them, and nothing moves the tank). The fluid, the plate and the plate particles' reactions
   // must come out bit for bit as with every reaction computed, the skipped ones must read as NaN
   // (not as a stale value), and the step that computes them again must give the same values.
-  const Case c = plate_near_water();
-  Scene<2> scene = with_random_fluid_velocities(build_scene(c), 5);
-  scene.bodies[0].velocity = {0.0, -1.0};
-  SolverSettings<2> settings = solver_settings(c);
-  settings.start_time = 0.0; // released: the plate moves
+  auto [scene, settings] = released_plate_near_water(5);
   Solver<2> every_step(scene, settings);
   Solver<2> skipping(std::move(scene), settings);
   skipping.set_tank_reactions(false);
