@@ -94,6 +94,11 @@ TEST(Case, OutOfRangeAndInconsistentValuesAreRefused) {
             std::string::npos);
   EXPECT_NE(error_of(p45, {"physics.background_pressure=-1"}).find("physics.background_pressure"),
             std::string::npos);
+  // no viscosity in either phase: the water-air pair's viscosity (paper eq. 8) would be 0/0
+  EXPECT_NE(error_of(p45, {"physics.alpha=0"}).find("both 0"), std::string::npos);
+  EXPECT_NE(error_of(p45, {"physics.alpha=0", "physics.air_alpha=0"}).find("both 0"),
+            std::string::npos);
+  EXPECT_EQ(error_of(p45, {"physics.alpha=0", "physics.air_alpha=0.5"}), "");
 }
 
 TEST(Case, BadOverridesAreRefused) {

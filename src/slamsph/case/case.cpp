@@ -294,6 +294,12 @@ void resolve_and_validate(Case& c) {
   if (!is_set(c, "physics.air_alpha")) c.air_alpha = c.alpha;
   v.within("physics.air_alpha", c.air_alpha, 0.0, 10.0);
   v.within("physics.alpha_min", c.alpha_min, 0.0, 10.0);
+  // the unlike-phase viscosity 2 nu_a nu_b / (nu_a rho_a + nu_b rho_b) (paper eq. 8) is 0/0 for a
+  // water-air pair with alpha = 0 on both sides: it gave NaN at the first step
+  if (c.air_enabled && c.alpha == 0.0 && c.air_alpha == 0.0)
+    v.fail("physics.air_alpha", "physics.alpha and physics.air_alpha are both 0: the viscosity "
+                                "of a water-air pair (paper eq. 8) is then 0/0; give one of them "
+                                "a positive value");
   v.within("physics.switch_decay", c.switch_decay, 1e-3, 10.0);
   v.within("physics.epsilon", c.epsilon, 0.0, 1.0);
   v.positive("physics.boundary_coefficient", c.boundary_coefficient);
