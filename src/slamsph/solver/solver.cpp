@@ -401,31 +401,32 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
         // the fluid-solid terms, where the cell has solid neighbours (what they read of a is
         // loaded only there: most cells have none)
         Vec<Dim> solid_acceleration{};
-        const Vec<Dim> x_a = solid_range_count > 0 ? f.position[a] : Vec<Dim>{};
-        const Vec<Dim> v_a = solid_range_count > 0 ? f.velocity_predicted[a] : Vec<Dim>{};
-        const double rho_a = solid_range_count > 0 ? f.density_mid[a] : 0.0;
-        const double wall_nu_a =
-            solid_range_count > 0 ? f.alpha[a] * wall_nu_per_alpha[phase_a] : 0.0;
-        for (int range = 0; range < solid_range_count; ++range)
-          for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
-               k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
-            const Vec<Dim> x_ak = x_a - s.position[k];
-            const double r2 = dot(x_ak, x_ak);
-            if (r2 >= support_squared) continue;
-            closest_r2 = std::min(closest_r2, r2);
-            if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
-            const double r = std::sqrt(r2);
-            solid_acceleration +=
-                boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
-            solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
-            if (background)
-              solid_acceleration += boundary_background_force(
-                  boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
-            const Vec<Dim> v_ak = v_a - s.velocity[k];
-            if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-              solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
-                                                           s.density[k], s.mass[k], x_ak, v_ak, r);
-          }
+        if (solid_range_count > 0) {
+          const Vec<Dim> x_a = f.position[a];
+          const Vec<Dim> v_a = f.velocity_predicted[a];
+          const double rho_a = f.density_mid[a];
+          const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
+          for (int range = 0; range < solid_range_count; ++range)
+            for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
+                 k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
+              const Vec<Dim> x_ak = x_a - s.position[k];
+              const double r2 = dot(x_ak, x_ak);
+              if (r2 >= support_squared) continue;
+              closest_r2 = std::min(closest_r2, r2);
+              if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
+              const double r = std::sqrt(r2);
+              solid_acceleration +=
+                  boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
+              solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
+              if (background)
+                solid_acceleration += boundary_background_force(
+                    boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
+              const Vec<Dim> v_ak = v_a - s.velocity[k];
+              if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
+                solid_acceleration += boundary_viscous_force(
+                    boundary, kernel, wall_nu_a, rho_a, s.density[k], s.mass[k], x_ak, v_ak, r);
+            }
+        }
 
         f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
         f.density_rate[a] = pair_sums.density_rate;
