@@ -144,6 +144,11 @@ TEST(CellGrid, SortIsTheStableSortByCellOnAnyNumberOfThreads) {
       for (std::uint32_t k = grid.cell_begin(cell); k < grid.cell_begin(cell + 1); ++k)
         ASSERT_EQ(grid.linear_index(grid.cell_coordinates(scattered[order[k]])), cell);
     ASSERT_EQ(grid.cell_begin(grid.cell_count()), scattered.size());
+    // a grid sorted rarely frees the sort's working arrays in between: the next sort is the same
+    grid.release_sort_scratch();
+    std::vector<std::uint32_t> order_after_release;
+    ASSERT_EQ(grid.sort(scattered, order_after_release), scattered.size()) << threads;
+    EXPECT_EQ(order_after_release, expected) << threads << " threads, after the release";
   }
   // particles outside the grid: the lowest index is reported, whichever thread meets it
   scattered[4100] = {{0.1, -0.01}};

@@ -140,6 +140,14 @@ public:
     return first_outside;
   }
 
+  /// Frees what only sort() uses (the particles' cells and the blocks' counts), for a grid that
+  /// is sorted again only rarely; the next sort() makes them anew.
+  void release_sort_scratch() { // (the swaps free the memory; `= {}` would keep the capacity)
+    std::vector<std::uint32_t>().swap(cell_of_particle_);
+    std::vector<std::uint32_t>().swap(block_cursor_);
+    std::vector<std::uint32_t>().swap(block_total_);
+  }
+
   /// Rows of cells in the stencil: each is one contiguous range of particles.
   static constexpr int stencil_rows = Dim == 2 ? 3 : 9;
 

@@ -45,11 +45,11 @@ struct FluidParticles {
   }
 
   /// Applies new[i] = old[order[i]] to the fields that the force pass reads: all but
-  /// `acceleration`, `density_rate` and `pressure`, which it overwrites for every particle and
-  /// which are left in the old order.
-  void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
-                              std::vector<Vec<Dim>>& vec_scratch,
-                              std::vector<double>& scalar_scratch);
+  /// `acceleration`, `density_rate` and `pressure`, which it overwrites for every particle. The
+  /// last step's rates F^{n-1/2} and D^{n-1/2} are read only by the drift, before the sort, so
+  /// `acceleration` and `density_rate` serve as the permutations' scratch: afterwards they hold
+  /// old buffers of other fields until the force pass overwrites them.
+  void reorder_for_force_pass(const std::vector<std::uint32_t>& order);
   /// Frees the capacity that push_back left beyond size() (the scene is built particle by
   /// particle).
   void shrink_to_fit();
@@ -85,9 +85,9 @@ struct SolidParticles {
   }
 
   /// Applies new[i] = old[order[i]] to all fields but `force`, which the reactions overwrite
-  /// for every particle.
+  /// for every particle (with NaN where not computed) and which serves as the scratch of the
+  /// vector fields' permutations.
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
-                              std::vector<Vec<Dim>>& vec_scratch,
                               std::vector<double>& scalar_scratch);
   void shrink_to_fit();
 
@@ -125,15 +125,13 @@ void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
 } // namespace detail
 
 template <int Dim>
-void FluidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order,
-                                                 std::vector<Vec<Dim>>& vs,
-                                                 std::vector<double>& ss) {
-  detail::permute(position, order, vs);
-  detail::permute(velocity, order, vs);
-  detail::permute(velocity_predicted, order, vs);
-  detail::permute(density, order, ss);
-  detail::permute(density_mid, order, ss);
-  detail::permute(alpha, order, ss);
+void FluidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order) {
+  detail::permute(position, order, acceleration);
+  detail::permute(velocity, order, acceleration);
+  detail::permute(velocity_predicted, order, acceleration);
+  detail::permute(density, order, density_rate);
+  detail::permute(density_mid, order, density_rate);
+  detail::permute(alpha, order, density_rate);
   detail::permute(phase, order);
   detail::permute(id, order);
 }
@@ -148,11 +146,10 @@ void FluidParticles<Dim>::shrink_to_fit() {
 
 template <int Dim>
 void SolidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order,
-                                                 std::vector<Vec<Dim>>& vs,
                                                  std::vector<double>& ss) {
-  detail::permute(position, order, vs);
-  detail::permute(velocity, order, vs);
-  detail::permute(body_offset, order, vs);
+  detail::permute(position, order, force);
+  detail::permute(velocity, order, force);
+  detail::permute(body_offset, order, force);
   detail::permute(mass, order, ss);
   detail::permute(density, order, ss);
   detail::permute(body, order);

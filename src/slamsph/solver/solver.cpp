@@ -172,7 +172,7 @@ void Solver<Dim>::build_neighbours() {
   auto& f = scene_.fluid;
   const std::size_t first_outside = fluid_grid_.sort(f.position, order_);
   if (first_outside < f.size()) fail_particle(first_outside, "left the domain");
-  f.reorder_for_force_pass(order_, vec_scratch_, scalar_scratch_);
+  f.reorder_for_force_pass(order_);
   if (!scene_.bodies.empty() || step_count_ == 0 || solids_changed_) {
     solids_changed_ = false;
     auto& s = scene_.solids;
@@ -182,7 +182,12 @@ void Solver<Dim>::build_neighbours() {
                                         "the domain at ({:.6g}, {:.6g})",
                                         time_, step_count_, s.id[k], s.body[k], s.position[k][0],
                                         s.position[k][1]));
-    s.reorder_for_force_pass(order_, solid_vec_scratch_, solid_scalar_scratch_);
+    s.reorder_for_force_pass(order_, solid_scalar_scratch_);
+    // with no body the solids are sorted again only when they change: their scratch is not kept
+    if (scene_.bodies.empty()) {
+      std::vector<double>().swap(solid_scalar_scratch_); // (`= {}` keeps the capacity)
+      solid_grid_.release_sort_scratch();
+    }
   }
 }
 

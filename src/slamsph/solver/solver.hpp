@@ -175,10 +175,9 @@ private:
   CellGrid<Dim> fluid_grid_;
   CellGrid<Dim> solid_grid_;
   std::vector<std::uint32_t> order_;
-  // The reorder's scratch, swapped with each field in turn: one pair for the fluid and one for the
-  // solids, so that no solid field is handed a buffer of the fluid's size
-  std::vector<Vec<Dim>> vec_scratch_, solid_vec_scratch_;
-  std::vector<double> scalar_scratch_, solid_scalar_scratch_;
+  // The solids' scalar fields' reorder scratch (the fluid's fields and the solids' vectors are
+  // reordered through fields that the force pass overwrites: reorder_for_force_pass)
+  std::vector<double> solid_scalar_scratch_;
   // Set with the pressure for the pair sum in double (physics.pair_precision = "double"):
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle
   std::vector<double> phase_index_; // the phase as a double, so the SIMD loop has one lane width
