@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include <cstring>
+#include <ostream>
+#include <stdexcept>
 #include <type_traits>
 
 namespace slamsph {
@@ -13,9 +15,9 @@ namespace {
 
 constexpr char magic[8] = {'S', 'L', 'A', 'M', 'S', 'P', 'H', 'C'};
 
-// FNV-1a, 64 bit
-std::uint64_t fnv1a(const char* data, std::size_t size) {
-  std::uint64_t hash = 1469598103934665603ull;
+// FNV-1a, 64 bit, continued from `hash` (a whole buffer: from fnv1a_basis)
+constexpr std::uint64_t fnv1a_basis = 1469598103934665603ull;
+std::uint64_t fnv1a(const char* data, std::size_t size, std::uint64_t hash = fnv1a_basis) {
   for (std::size_t i = 0; i < size; ++i) {
     hash ^= static_cast<unsigned char>(data[i]);
     hash *= 1099511628211ull;
@@ -23,29 +25,45 @@ std::uint64_t fnv1a(const char* data, std::size_t size) {
   return hash;
 }
 
+// Where the payload's bytes go: nowhere, only counted (the header gives the payload's size
+// before it), or to the file, with their checksum. The payload is never held in memory: a
+// copy of it would be as large as the particles themselves.
 class Writer {
 public:
+  explicit Writer(std::ostream* out = nullptr) : out_(out) {}
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    bytes.append(reinterpret_cast<const char*>(&value), sizeof(T));
+    append(reinterpret_cast<const char*>(&value), sizeof(T));
   }
   template <class T>
   void put(const std::vector<T>& values) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(values.size());
-    bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
   void put(const std::string& text) {
     put<std::uint64_t>(text.size());
-    bytes.append(text);
+    append(text.data(), text.size());
   }
   void put(const EventTracker::Peak& peak) {
     put(peak.value);
     put(peak.time);
     put<std::uint8_t>(peak.seen);
   }
-  std::string bytes;
+  std::uint64_t size() const { return size_; }
+  std::uint64_t checksum() const { return checksum_; }
+
+private:
+  void append(const char* data, std::size_t size) {
+    size_ += size;
+    if (!out_) return;
+    checksum_ = fnv1a(data, size, checksum_);
+    out_->write(data, static_cast<std::streamsize>(size));
+  }
+  std::ostream* out_;
+  std::uint64_t size_ = 0;
+  std::uint64_t checksum_ = fnv1a_basis;
 };
 
 class Reader {
@@ -117,49 +135,57 @@ std::uint64_t case_fingerprint(const Case& c) {
 void write_checkpoint(const std::filesystem::path& path, std::uint64_t fingerprint,
                       const Solver<2>& solver, const RunProgress& progress,
                       const EventTracker& events) {
-  Writer w;
-  w.put(fingerprint);
-  const SolverClock clock = solver.clock();
-  w.put(clock.time), w.put(clock.step_count), w.put(clock.last_time_step),
-      w.put(clock.initial_time_step), w.put(clock.boundary_work);
-  const Scene<2>& scene = solver.scene();
-  auto put = [&](const auto& field) { w.put(field); };
-  fluid_fields(put, scene.fluid);
-  solid_fields(put, scene.solids);
-  w.put<std::uint64_t>(scene.bodies.size());
-  for (const auto& b : scene.bodies) {
-    w.put(b.name), w.put(b.mass), w.put(b.position), w.put(b.velocity), w.put(b.velocity_predicted),
-        w.put(b.acceleration), w.put(b.fluid_force), w.put(b.free_axes),
-        w.put<std::uint8_t>(b.held), w.put(b.local_lower), w.put(b.local_upper),
-        w.put(b.column_spacing);
-  }
-  w.put(progress.rows_written), w.put(progress.frames_written), w.put(progress.checkpoints_written),
-      w.put<std::uint8_t>(progress.release_recorded), w.put(progress.release_state_json);
-  w.put<std::uint64_t>(progress.frames.size());
-  for (const auto& [time, file] : progress.frames)
-    w.put(time), w.put(file);
-  w.put(progress.timeseries_bytes), w.put(progress.wall_seconds), w.put(progress.closest_solid);
-  w.put(events.touchdown_speed), w.put(events.touchdown_gap), w.put(events.peak_acceleration);
-  w.put<std::uint64_t>(events.peak_pressure.size());
-  for (const auto& peak : events.peak_pressure)
-    w.put(peak);
-  w.put<std::uint64_t>(events.peak_pressure_bottom.size());
-  for (const auto& peak : events.peak_pressure_bottom)
-    w.put(peak);
-  w.put(events.max_air_speed), w.put<std::uint64_t>(events.max_penetrations);
-  w.put(events.touchdown_max_air_speed), w.put(events.touchdown_max_air_location);
-  w.put<std::uint8_t>(events.onset_seen ? 1 : 0);
-  w.put(events.onset_time), w.put(events.onset_gap), w.put(events.onset_speed);
+  const auto put_payload = [&](Writer& w) {
+    w.put(fingerprint);
+    const SolverClock clock = solver.clock();
+    w.put(clock.time), w.put(clock.step_count), w.put(clock.last_time_step),
+        w.put(clock.initial_time_step), w.put(clock.boundary_work);
+    const Scene<2>& scene = solver.scene();
+    auto put = [&](const auto& field) { w.put(field); };
+    fluid_fields(put, scene.fluid);
+    solid_fields(put, scene.solids);
+    w.put<std::uint64_t>(scene.bodies.size());
+    for (const auto& b : scene.bodies) {
+      w.put(b.name), w.put(b.mass), w.put(b.position), w.put(b.velocity),
+          w.put(b.velocity_predicted), w.put(b.acceleration), w.put(b.fluid_force),
+          w.put(b.free_axes), w.put<std::uint8_t>(b.held), w.put(b.local_lower),
+          w.put(b.local_upper), w.put(b.column_spacing);
+    }
+    w.put(progress.rows_written), w.put(progress.frames_written),
+        w.put(progress.checkpoints_written), w.put<std::uint8_t>(progress.release_recorded),
+        w.put(progress.release_state_json);
+    w.put<std::uint64_t>(progress.frames.size());
+    for (const auto& [time, file] : progress.frames)
+      w.put(time), w.put(file);
+    w.put(progress.timeseries_bytes), w.put(progress.wall_seconds), w.put(progress.closest_solid);
+    w.put(events.touchdown_speed), w.put(events.touchdown_gap), w.put(events.peak_acceleration);
+    w.put<std::uint64_t>(events.peak_pressure.size());
+    for (const auto& peak : events.peak_pressure)
+      w.put(peak);
+    w.put<std::uint64_t>(events.peak_pressure_bottom.size());
+    for (const auto& peak : events.peak_pressure_bottom)
+      w.put(peak);
+    w.put(events.max_air_speed), w.put<std::uint64_t>(events.max_penetrations);
+    w.put(events.touchdown_max_air_speed), w.put(events.touchdown_max_air_location);
+    w.put<std::uint8_t>(events.onset_seen ? 1 : 0);
+    w.put(events.onset_time), w.put(events.onset_gap), w.put(events.onset_speed);
+  };
 
-  std::string file(magic, sizeof(magic));
-  const std::uint32_t version = checkpoint_format_version;
-  const std::uint64_t size = w.bytes.size();
-  const std::uint64_t checksum = fnv1a(w.bytes.data(), w.bytes.size());
-  file.append(reinterpret_cast<const char*>(&version), sizeof(version));
-  file.append(reinterpret_cast<const char*>(&size), sizeof(size));
-  file += w.bytes;
-  file.append(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
-  write_file_atomically(path, file);
+  // magic, format version, payload size, payload, checksum of the payload
+  Writer counter;
+  put_payload(counter);
+  write_file_atomically(path, [&](std::ostream& out) {
+    const std::uint32_t version = checkpoint_format_version;
+    const std::uint64_t size = counter.size();
+    out.write(magic, sizeof(magic));
+    out.write(reinterpret_cast<const char*>(&version), sizeof(version));
+    out.write(reinterpret_cast<const char*>(&size), sizeof(size));
+    Writer payload(&out);
+    put_payload(payload);
+    if (payload.size() != size) throw std::logic_error("checkpoint payload changed its size");
+    const std::uint64_t checksum = payload.checksum();
+    out.write(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
+  });
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -11,6 +13,10 @@ namespace slamsph {
 /// Writes `content` to a temporary file beside `path`, then renames it over `path`, so a reader
 /// (or a crash) never sees a half-written file.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+/// The same for a file that `write` streams to the temporary file (a checkpoint, without a copy
+/// of it in memory).
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write);
 
 /// The whole content of a file (binary), or nothing when it cannot be opened; the caller says
 /// what the file was for.
