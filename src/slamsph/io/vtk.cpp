@@ -5,25 +5,39 @@
 
 #include <cstdint>
 #include <cstring>
+#include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace slamsph {
 
 namespace {
 
-struct AppendedData {
-  std::string xml;
-  std::string blob;
+// The raw appended block of a VTK XML file: each array as its byte count (UInt64) and its bytes,
+// in the order added. The arrays are written from where they lie, not copied into one block.
+struct AppendedArrays {
+  std::uint64_t offset = 0; // where the next array starts in the block
+  std::vector<std::pair<const char*, std::uint64_t>> arrays;
 
+  // The array's DataArray element.
   template <class T>
-  void add(const std::string& type, const std::string& name, int components,
-           const std::vector<T>& values) {
-    xml += fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
-                       "format=\"appended\" offset=\"{}\"/>\n",
-                       type, name, components, blob.size());
+  std::string add(const std::string& type, const std::string& name, int components,
+                  const std::vector<T>& values) {
+    const std::string element =
+        fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
+                    "format=\"appended\" offset=\"{}\"/>\n",
+                    type, name, components, offset);
     const std::uint64_t bytes = values.size() * sizeof(T);
-    blob.append(reinterpret_cast<const char*>(&bytes), sizeof(bytes));
-    blob.append(reinterpret_cast<const char*>(values.data()), bytes);
+    arrays.emplace_back(reinterpret_cast<const char*>(values.data()), bytes);
+    offset += sizeof(bytes) + bytes;
+    return element;
+  }
+  void write(std::ostream& out) const {
+    for (const auto& [data, bytes] : arrays) {
+      out.write(reinterpret_cast<const char*>(&bytes), sizeof(bytes));
+      out.write(data, static_cast<std::streamsize>(bytes));
+    }
   }
 };
 
@@ -62,36 +76,36 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
     offsets.push_back(static_cast<std::int64_t>(i + 1));
   }
 
-  AppendedData point_data;
-  point_data.add("Float64", "velocity", 3, velocity);
-  point_data.add("Float64", "pressure", 1, pressure);
-  point_data.add("Float64", "density", 1, density);
-  point_data.add("Float64", "alpha", 1, alpha);
-  point_data.add("Int32", "kind", 1, kind);
-  point_data.add("Int64", "id", 1, id);
-  AppendedData rest;
-  rest.blob = std::move(point_data.blob);
-  rest.add("Float64", "Points", 3, points);
-  const std::string points_xml = rest.xml;
-  rest.xml.clear();
-  rest.add("Int64", "connectivity", 1, connectivity);
-  rest.add("Int64", "offsets", 1, offsets);
+  AppendedArrays appended;
+  std::string point_data_xml;
+  point_data_xml += appended.add("Float64", "velocity", 3, velocity);
+  point_data_xml += appended.add("Float64", "pressure", 1, pressure);
+  point_data_xml += appended.add("Float64", "density", 1, density);
+  point_data_xml += appended.add("Float64", "alpha", 1, alpha);
+  point_data_xml += appended.add("Int32", "kind", 1, kind);
+  point_data_xml += appended.add("Int64", "id", 1, id);
+  const std::string points_xml = appended.add("Float64", "Points", 3, points);
+  std::string verts_xml = appended.add("Int64", "connectivity", 1, connectivity);
+  verts_xml += appended.add("Int64", "offsets", 1, offsets);
 
-  std::string out;
-  out += "<?xml version=\"1.0\"?>\n";
-  out += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n<PolyData>\n";
-  out += fmt::format("<Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
-                     "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-                     n);
-  out +=
-      "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n" + point_data.xml + "</PointData>\n";
-  out += "<Points>\n" + points_xml + "</Points>\n";
-  out += "<Verts>\n" + rest.xml + "</Verts>\n";
-  out += "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
-  out += rest.blob;
-  out += "\n</AppendedData>\n</VTKFile>\n";
-  write_file_atomically(path, out);
+  std::string header;
+  header += "<?xml version=\"1.0\"?>\n";
+  header += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+            "header_type=\"UInt64\">\n<PolyData>\n";
+  header += fmt::format("<Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
+                        "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+                        n);
+  header +=
+      "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n" + point_data_xml + "</PointData>\n";
+  header += "<Points>\n" + points_xml + "</Points>\n";
+  header += "<Verts>\n" + verts_xml + "</Verts>\n";
+  header += "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
+  // streamed: the arrays are not copied into one string with the header
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << header;
+    appended.write(out);
+    out << "\n</AppendedData>\n</VTKFile>\n";
+  });
 }
 
 void PvdCollection::add(double time, const std::string& relative_file) {
