@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 #include <omp.h>
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -82,7 +83,29 @@ PairCounts count_pairs(const slamsph::Scene<2>& scene, double support) {
   return counts;
 }
 
-double peak_rss_bytes() {
+// Each run's own peak: before it, the memory that the runs before it freed is handed back to the
+// system (malloc_trim) and the kernel's high-water mark of the resident set is reset to the
+// present (/proc/self/clear_refs, Linux 4.0 and later); after it, the mark is read (VmHWM).
+// Without the reset, every run would report the peak of all runs before it, and the heap that
+// they left behind. Where the reset is refused, the process's peak (getrusage) is reported.
+bool reset_peak_rss() {
+  malloc_trim(0);
+  std::FILE* clear_refs = std::fopen("/proc/self/clear_refs", "w");
+  if (!clear_refs) return false;
+  const bool reset = std::fputs("5", clear_refs) >= 0;
+  return std::fclose(clear_refs) == 0 && reset;
+}
+
+double peak_rss_bytes(bool since_reset) {
+  if (since_reset) {
+    std::FILE* status = std::fopen("/proc/self/status", "r");
+    char line[256];
+    long kilobytes = -1;
+    while (status && std::fgets(line, sizeof(line), status))
+      if (std::sscanf(line, "VmHWM: %ld kB", &kilobytes) == 1) break;
+    if (status) std::fclose(status);
+    if (kilobytes >= 0) return 1024.0 * static_cast<double>(kilobytes);
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return 1024.0 * static_cast<double>(usage.ru_maxrss);
@@ -147,11 +170,8 @@ int main(int argc, char** argv) {
       const int steps = std::max(1, static_cast<int>(std::lround(bench.steps * scale)));
       std::vector<double> fluid_rates, pair_rates;
       for (int r = 0; r < repeats; ++r) {
-        // the pairs counted on the scene before the solver is made, so that the counting's cell
-        // map is not part of the solver's peak memory
-        slamsph::Scene<2> initial_scene = slamsph::build_scene(c);
-        const PairCounts pairs = count_pairs(initial_scene, 2.0 * c.smoothing_length());
-        slamsph::Solver<2> solver(std::move(initial_scene), slamsph::solver_settings(c));
+        const bool peak_reset = reset_peak_rss(); // the scene's building counts
+        slamsph::Solver<2> solver(slamsph::build_scene(c), slamsph::solver_settings(c));
         const auto& scene = solver.scene();
         const std::size_t fluid = scene.fluid.size();
         const std::size_t total = fluid + scene.solids.size();
@@ -171,6 +191,10 @@ int main(int argc, char** argv) {
         }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double peak_bytes = peak_rss_bytes(peak_reset);
+        // the pairs counted on the initial scene, built again after the run, so that the
+        // counting's cell map is not part of the run's peak memory
+        const PairCounts pairs = count_pairs(slamsph::build_scene(c), 2.0 * c.smoothing_length());
         const double fluid_rate = static_cast<double>(fluid) * steps / seconds;
         const double pair_rate =
             (pairs.fluid_fluid + pairs.fluid_solid + pairs.solid_fluid) * steps / seconds;
@@ -188,7 +212,7 @@ int main(int argc, char** argv) {
             omp_get_max_threads(), fluid, total, steps, seconds, fluid_rate, pair_rate,
             pairs.fluid_fluid / static_cast<double>(fluid),
             pairs.fluid_solid / static_cast<double>(fluid),
-            peak_rss_bytes() / static_cast<double>(total));
+            peak_bytes / static_cast<double>(total));
         std::fflush(stdout);
       }
       std::printf("median %s dp = %g: %.4g fluid particle-steps/s, %.4g pair interactions/s "

@@ -16,6 +16,7 @@ add_executable(slamsph_unit_tests
   unit/fluid_pairs_test.cpp
   unit/cell_grid_test.cpp
   unit/particle_set_test.cpp
+  unit/chunk_runs_test.cpp
   unit/scene_test.cpp
 )
 target_link_libraries(slamsph_unit_tests PRIVATE slamsph_core GTest::gtest_main)

@@ -1,11 +1,13 @@
 #include "slamsph/solver/solver.hpp"
 
+#include "slamsph/solver/chunk_runs.hpp"
 #include "slamsph/solver/fluid_pairs.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace slamsph {
 
@@ -358,9 +360,13 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
   };
 
   // Cell by cell: the stencil ranges of a cell serve all its particles (the solid grid has the
-  // fluid grid's cells). Cells hold very different numbers of particles, hence the dynamic
-  // schedule, in chunks of 256 cells (16 were slower on 2 threads than the loop over particles:
-  // neighbouring particles written by both threads); each particle's sums do not depend on it.
+  // fluid grid's cells), in chunks of 256 cells (16 were slower on 2 threads than the loop over
+  // particles: neighbouring particles written by both threads). Each thread first takes the run
+  // of chunks that holds its share of the particles, the share that the passes over all particles
+  // give it (schedule(static)), so that the rates it writes here are in its own cache when its
+  // kick reads them; the particles' work differs (walls, free surface), so a thread done with its
+  // run takes chunks from the back of another's (ChunkRuns). Each particle's sums do not depend
+  // on the thread that computes them.
   // With the forces, the power of the fluid-solid forces over the step to come (energy budget,
   // method.md §1.10): m_a f^s_a . (v^n + v^{n+1})/2, with v^{n+1} as the kick will compute it,
   // summed per chunk and the chunks in order, so that the total does not depend on the threads.
@@ -369,79 +375,102 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
   const std::size_t chunks = (cells + chunk - 1) / chunk;
   power_per_chunk_.assign(chunks, 0.0);
   const double damping = velocity_damping(dt);
-#pragma omp parallel for schedule(dynamic) reduction(min : first_too_close, closest_r2)
-  for (std::size_t first_cell = 0; first_cell < cells; first_cell += chunk) {
-    double power = 0.0;
-    for (std::size_t cell = first_cell; cell < std::min(first_cell + chunk, cells); ++cell) {
-      const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
-      if (fluid_grid_.cell_begin(cell) == cell_end) continue;
-      const std::array<int, Dim> centre = fluid_grid_.coordinates_of_cell(cell);
-      std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges, solid_ranges;
-      int range_count = 0, solid_range_count = 0;
-      if (!symmetric)
-        fluid_grid_.for_each_neighbour_range_of_cell(
+  // the first chunk whose particles start at or after particle `first` (chunks, if none)
+  const auto first_chunk_from = [&](std::size_t first) {
+    std::size_t low = 0, high = chunks;
+    while (low < high) {
+      const std::size_t middle = (low + high) / 2;
+      if (fluid_grid_.cell_begin(middle * chunk) < first)
+        low = middle + 1;
+      else
+        high = middle;
+    }
+    return low;
+  };
+  const int team_size = omp_get_max_threads();
+  const auto team = static_cast<std::size_t>(team_size);
+  std::vector<std::size_t> run_begin(team);
+  for (std::size_t t = 0; t < team; ++t)
+    run_begin[t] = first_chunk_from(n * t / team);
+  ChunkRuns runs(run_begin, chunks);
+#pragma omp parallel num_threads(team_size) reduction(min : first_too_close, closest_r2)
+  {
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    while (const std::optional<std::size_t> next_chunk = runs.next(thread)) {
+      const std::size_t chunk_index = *next_chunk;
+      const std::size_t first_cell = chunk_index * chunk;
+      double power = 0.0;
+      for (std::size_t cell = first_cell; cell < std::min(first_cell + chunk, cells); ++cell) {
+        const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
+        if (fluid_grid_.cell_begin(cell) == cell_end) continue;
+        const std::array<int, Dim> centre = fluid_grid_.coordinates_of_cell(cell);
+        std::array<CandidateRange, CellGrid<Dim>::stencil_rows> ranges, solid_ranges;
+        int range_count = 0, solid_range_count = 0;
+        if (!symmetric)
+          fluid_grid_.for_each_neighbour_range_of_cell(
+              centre, [&](std::uint32_t begin, std::uint32_t end) {
+                ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+              });
+        solid_grid_.for_each_neighbour_range_of_cell(
             centre, [&](std::uint32_t begin, std::uint32_t end) {
-              ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+              if (begin < end)
+                solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
             });
-      solid_grid_.for_each_neighbour_range_of_cell(
-          centre, [&](std::uint32_t begin, std::uint32_t end) {
-            if (begin < end)
-              solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
-          });
-      for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
-        const int phase_a = static_cast<int>(f.phase[a]);
-        FluidPairSums<Dim> pair_sums;
-        if (symmetric) {
-          pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
-                                       : symmetric_sums(symmetric_double_, a);
-        } else {
-          const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
-          const FluidPairParticle<Dim> particle = pair_particle(a);
-          pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel, particle,
-                                                         ranges.data(), range_count)
-                                       : sum_fluid_pairs(fields, constants, kernel, particle,
-                                                         ranges.data(), range_count);
-        }
+        for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
+          const int phase_a = static_cast<int>(f.phase[a]);
+          FluidPairSums<Dim> pair_sums;
+          if (symmetric) {
+            pair_sums = single_precision ? symmetric_sums(symmetric_float_, a)
+                                         : symmetric_sums(symmetric_double_, a);
+          } else {
+            const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
+            const FluidPairParticle<Dim> particle = pair_particle(a);
+            pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel,
+                                                           particle, ranges.data(), range_count)
+                                         : sum_fluid_pairs(fields, constants, kernel, particle,
+                                                           ranges.data(), range_count);
+          }
 
-        // the fluid-solid terms, where the cell has solid neighbours (what they read of a is
-        // loaded only there: most cells have none)
-        Vec<Dim> solid_acceleration{};
-        if (solid_range_count > 0) {
-          const Vec<Dim> x_a = f.position[a];
-          const Vec<Dim> v_a = f.velocity_predicted[a];
-          const double rho_a = f.density_mid[a];
-          const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
-          for (int range = 0; range < solid_range_count; ++range)
-            for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
-                 k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
-              const Vec<Dim> x_ak = x_a - s.position[k];
-              const double r2 = dot(x_ak, x_ak);
-              if (r2 >= support_squared) continue;
-              closest_r2 = std::min(closest_r2, r2);
-              if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
-              const double r = std::sqrt(r2);
-              solid_acceleration +=
-                  boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass[k], x_ak, r);
-              solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
-              if (background)
-                solid_acceleration += boundary_background_force(
-                    boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
-              const Vec<Dim> v_ak = v_a - s.velocity[k];
-              if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-                solid_acceleration += boundary_viscous_force(
-                    boundary, kernel, wall_nu_a, rho_a, s.density[k], s.mass[k], x_ak, v_ak, r);
-            }
-        }
+          // the fluid-solid terms, where the cell has solid neighbours (what they read of a is
+          // loaded only there: most cells have none)
+          Vec<Dim> solid_acceleration{};
+          if (solid_range_count > 0) {
+            const Vec<Dim> x_a = f.position[a];
+            const Vec<Dim> v_a = f.velocity_predicted[a];
+            const double rho_a = f.density_mid[a];
+            const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
+            for (int range = 0; range < solid_range_count; ++range)
+              for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
+                   k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
+                const Vec<Dim> x_ak = x_a - s.position[k];
+                const double r2 = dot(x_ak, x_ak);
+                if (r2 >= support_squared) continue;
+                closest_r2 = std::min(closest_r2, r2);
+                if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
+                const double r = std::sqrt(r2);
+                solid_acceleration += boundary_force(boundary, sound_speed[phase_a], mass[phase_a],
+                                                     s.mass[k], x_ak, r);
+                solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
+                if (background)
+                  solid_acceleration += boundary_background_force(
+                      boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
+                const Vec<Dim> v_ak = v_a - s.velocity[k];
+                if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
+                  solid_acceleration += boundary_viscous_force(
+                      boundary, kernel, wall_nu_a, rho_a, s.density[k], s.mass[k], x_ak, v_ak, r);
+              }
+          }
 
-        f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
-        f.density_rate[a] = pair_sums.density_rate;
-        if (solid_range_count > 0) {
-          const Vec<Dim> end_velocity = kicked_velocity(a, dt, damping);
-          power += mass[phase_a] * dot(solid_acceleration, 0.5 * (f.velocity[a] + end_velocity));
+          f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
+          f.density_rate[a] = pair_sums.density_rate;
+          if (solid_range_count > 0) {
+            const Vec<Dim> end_velocity = kicked_velocity(a, dt, damping);
+            power += mass[phase_a] * dot(solid_acceleration, 0.5 * (f.velocity[a] + end_velocity));
+          }
         }
       }
+      power_per_chunk_[chunk_index] = power;
     }
-    power_per_chunk_[first_cell / chunk] = power;
   }
   closest_solid_distance_ = std::sqrt(closest_r2);
   if (first_too_close < n)

@@ -1,0 +1,64 @@
+// Work in chunks shared out among threads for a loop whose results do not depend on which thread
+// does which chunk (the fluid pair pass): each thread first takes its own contiguous run of
+// chunks, front to back; a thread whose run is done takes chunks from the back of the others'.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace slamsph {
+
+/// A thread so keeps the data of its own run (the particles that a schedule(static) pass over all
+/// particles gives it) in its cache, except for the chunks it hands to a thread with less work;
+/// a dynamic schedule would deal the chunks out to the threads in turn.
+class ChunkRuns {
+public:
+  /// One run per thread: run t is [run_begin[t], run_begin[t + 1]), the last ends at `chunks`
+  /// (run_begin[0] = 0 and not decreasing). A run whose thread never comes is taken by the others.
+  ChunkRuns(const std::vector<std::size_t>& run_begin, std::size_t chunks)
+      : count_(run_begin.size()), runs_(std::make_unique<Run[]>(run_begin.size())) {
+    if (chunks > UINT32_MAX) throw std::length_error("ChunkRuns: more than 2^32 chunks");
+    for (std::size_t t = 0; t < count_; ++t) {
+      const std::size_t end = t + 1 < count_ ? run_begin[t + 1] : chunks;
+      if (run_begin[t] > end || (t == 0 && run_begin[0] != 0))
+        throw std::invalid_argument("ChunkRuns: the runs must cover the chunks in order");
+      runs_[t].range.store(pack(run_begin[t], end));
+    }
+  }
+
+  /// The next chunk for `thread` (below the number of runs), or none once every chunk is taken.
+  std::optional<std::size_t> next(std::size_t thread) {
+    if (const auto own = take(runs_[thread], true)) return own;
+    for (std::size_t k = 1; k < count_; ++k)
+      if (const auto other = take(runs_[(thread + k) % count_], false)) return other;
+    return std::nullopt;
+  }
+
+private:
+  // a run [front, back) in one word, so that its owner (at the front) and the others (at the
+  // back) never take the same chunk
+  struct alignas(64) Run {
+    std::atomic<std::uint64_t> range{0};
+  };
+  static std::uint64_t pack(std::uint64_t front, std::uint64_t back) { return back << 32 | front; }
+  static std::optional<std::size_t> take(Run& run, bool from_front) {
+    std::uint64_t range = run.range.load(std::memory_order_relaxed);
+    for (;;) {
+      const std::uint64_t front = range & UINT32_MAX, back = range >> 32;
+      if (front >= back) return std::nullopt;
+      const std::uint64_t taken = from_front ? front : back - 1;
+      const std::uint64_t rest = from_front ? pack(front + 1, back) : pack(front, back - 1);
+      if (run.range.compare_exchange_weak(range, rest, std::memory_order_relaxed))
+        return static_cast<std::size_t>(taken);
+    }
+  }
+  std::size_t count_;
+  std::unique_ptr<Run[]> runs_;
+};
+
+} // namespace slamsph

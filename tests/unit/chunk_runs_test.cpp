@@ -1,0 +1,68 @@
+// ChunkRuns (solver/chunk_runs.hpp), the sharing out of the fluid pair pass: every chunk is taken
+// exactly once, whatever the threads and however unequal their work; a thread takes its own run
+// front to back before anything else; a run whose thread never comes is taken by the others.
+#include "slamsph/solver/chunk_runs.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+using namespace slamsph;
+
+TEST(ChunkRuns, OneThreadTakesItsRunInOrderThenTheOthersFromTheBack) {
+  ChunkRuns runs({0, 4, 4, 7}, 10); // runs [0,4), [4,4), [4,7), [7,10)
+  std::vector<std::size_t> taken;
+  while (const auto chunk = runs.next(0))
+    taken.push_back(*chunk);
+  // its own run, then run 1 (empty), run 2 and run 3, each from its back
+  EXPECT_EQ(taken, (std::vector<std::size_t>{0, 1, 2, 3, 6, 5, 4, 9, 8, 7}));
+  EXPECT_FALSE(runs.next(2).has_value());
+}
+
+TEST(ChunkRuns, EveryChunkIsTakenOnceWhateverTheThreads) {
+  constexpr std::size_t chunks = 5000;
+  const int threads_before = omp_get_max_threads();
+  for (const int threads : {1, 2, 3, 7}) {
+    // runs of unequal length, and work that grows along the chunks, so that the threads steal
+    std::vector<std::size_t> run_begin(static_cast<std::size_t>(threads));
+    for (std::size_t t = 0; t < run_begin.size(); ++t)
+      run_begin[t] = chunks * t * t / (run_begin.size() * run_begin.size());
+    ChunkRuns runs(run_begin, chunks);
+    std::vector<int> times_taken(chunks, 0);
+    std::vector<int> taken_by(chunks, -1);
+#pragma omp parallel num_threads(threads)
+    {
+      const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+      while (const auto chunk = runs.next(thread)) {
+#pragma omp atomic
+        ++times_taken[*chunk];
+        taken_by[*chunk] = static_cast<int>(thread);
+        if (*chunk % 64 == 0) std::this_thread::yield(); // uneven progress
+      }
+    }
+    EXPECT_TRUE(std::all_of(times_taken.begin(), times_taken.end(), [](int k) { return k == 1; }))
+        << threads << " threads";
+    EXPECT_TRUE(std::none_of(taken_by.begin(), taken_by.end(), [](int t) { return t < 0; }))
+        << threads << " threads";
+  }
+  omp_set_num_threads(threads_before);
+}
+
+TEST(ChunkRuns, RunsWhoseThreadsNeverComeAreTakenByTheOthers) {
+  ChunkRuns runs({0, 3, 6}, 9); // three runs, but only thread 1 asks
+  std::vector<std::size_t> taken;
+  while (const auto chunk = runs.next(1))
+    taken.push_back(*chunk);
+  std::sort(taken.begin(), taken.end());
+  EXPECT_EQ(taken, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+}
+
+TEST(ChunkRuns, RunsOutOfOrderAreRefused) {
+  EXPECT_THROW(ChunkRuns({0, 5, 3}, 9), std::invalid_argument);
+  EXPECT_THROW(ChunkRuns({1, 5}, 9), std::invalid_argument);
+  EXPECT_THROW(ChunkRuns({0, 10}, 9), std::invalid_argument);
+}
