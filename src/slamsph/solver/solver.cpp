@@ -305,42 +305,74 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
   // rows then odd: a row writes only to itself and the row above, so the rows of one pass never
   // write to the same particle, and every total is added up in an order fixed by the particle
   // order alone (the row below's pass, its own row's particles in index order), whatever the
-  // threads.
+  // threads. In each pass a thread first takes the rows that hold its share of the particles (as
+  // the gather below takes its chunks), then rows from the back of another's run (ChunkRuns).
+  const int team_size = omp_get_max_threads();
+  const auto team = static_cast<std::size_t>(team_size);
   const auto add_symmetric_pair_sums = [&](const auto& pair_fields, auto& totals) {
     using Real = std::remove_cv_t<std::remove_reference_t<decltype(*pair_fields.density)>>;
     for (auto& component : totals.acceleration)
-      component.assign(n, Real(0));
-    totals.density_rate.assign(n, Real(0));
+      component.resize(n);
+    totals.density_rate.resize(n);
     FluidPairAccumulators<Dim, Real> accumulators;
     for (int d = 0; d < Dim; ++d)
       accumulators.acceleration[static_cast<std::size_t>(d)] =
           totals.acceleration[static_cast<std::size_t>(d)].data();
     accumulators.density_rate = totals.density_rate.data();
     const int rows = fluid_grid_.row_count();
-#pragma omp parallel
-    for (int parity = 0; parity < 2; ++parity) {
-#pragma omp for schedule(dynamic)
-      for (int row = parity; row < rows; row += 2) {
-        FluidPairAccumulators<Dim, Real> row_accumulators = accumulators;
-        row_accumulators.write_begin = fluid_grid_.row_begin(row);
-        row_accumulators.write_end = fluid_grid_.row_begin(std::min(row + 2, rows));
-        const int row_length = fluid_grid_.row_length();
-        for (int column = 0; column < row_length; ++column) {
-          const std::size_t cell = static_cast<std::size_t>(row) * row_length + column;
-          const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
-          const std::array<int, Dim> centre{column, row};
-          for (std::uint32_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
-            std::array<CandidateRange, 2> ranges;
-            int range_count = 0;
-            fluid_grid_.for_each_forward_range_of_cell(
-                centre, a, [&](std::uint32_t begin, std::uint32_t end) {
-                  ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
-                });
-            add_fluid_pairs_symmetric(
-                pair_fields, pair_constants[static_cast<std::size_t>(f.phase[a])], kernel,
-                pair_particle(a), a, ranges.data(), range_count, row_accumulators);
+    // the rows of one parity, row = parity + 2 j, as chunks j
+    const auto runs_of_rows = [&](int parity) {
+      const std::size_t count =
+          rows > parity ? static_cast<std::size_t>((rows - parity + 1) / 2) : 0;
+      std::vector<std::size_t> run_begin(team);
+      for (std::size_t t = 0; t < team; ++t) {
+        std::size_t low = 0, high = count;
+        while (low < high) { // the first row of the parity that starts at or after n t / team
+          const std::size_t middle = (low + high) / 2;
+          if (fluid_grid_.row_begin(parity + 2 * static_cast<int>(middle)) < n * t / team)
+            low = middle + 1;
+          else
+            high = middle;
+        }
+        run_begin[t] = low;
+      }
+      return ChunkRuns(run_begin, count);
+    };
+    std::array<ChunkRuns, 2> row_runs{runs_of_rows(0), runs_of_rows(1)};
+#pragma omp parallel num_threads(team_size)
+    {
+      const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp for schedule(static)
+      for (std::size_t a = 0; a < n; ++a) {
+        for (int d = 0; d < Dim; ++d)
+          accumulators.acceleration[static_cast<std::size_t>(d)][a] = Real(0);
+        accumulators.density_rate[a] = Real(0);
+      } // (the barrier: every total is zero before the first pass)
+      for (int parity = 0; parity < 2; ++parity) {
+        while (const std::optional<std::size_t> next_row = row_runs[parity].next(thread)) {
+          const int row = parity + 2 * static_cast<int>(*next_row);
+          FluidPairAccumulators<Dim, Real> row_accumulators = accumulators;
+          row_accumulators.write_begin = fluid_grid_.row_begin(row);
+          row_accumulators.write_end = fluid_grid_.row_begin(std::min(row + 2, rows));
+          const int row_length = fluid_grid_.row_length();
+          for (int column = 0; column < row_length; ++column) {
+            const std::size_t cell = static_cast<std::size_t>(row) * row_length + column;
+            const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
+            const std::array<int, Dim> centre{column, row};
+            for (std::uint32_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
+              std::array<CandidateRange, 2> ranges;
+              int range_count = 0;
+              fluid_grid_.for_each_forward_range_of_cell(
+                  centre, a, [&](std::uint32_t begin, std::uint32_t end) {
+                    ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
+                  });
+              add_fluid_pairs_symmetric(
+                  pair_fields, pair_constants[static_cast<std::size_t>(f.phase[a])], kernel,
+                  pair_particle(a), a, ranges.data(), range_count, row_accumulators);
+            }
           }
         }
+#pragma omp barrier // the even rows are done before the odd rows start
       }
     }
   };
@@ -387,8 +419,6 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     }
     return low;
   };
-  const int team_size = omp_get_max_threads();
-  const auto team = static_cast<std::size_t>(team_size);
   std::vector<std::size_t> run_begin(team);
   for (std::size_t t = 0; t < team; ++t)
     run_begin[t] = first_chunk_from(n * t / team);
