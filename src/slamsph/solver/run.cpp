@@ -47,8 +47,9 @@ private:
 };
 
 constexpr double touchdown_stop_fraction = 0.9;    // time.stop_after_touchdown: 10 % below the peak
-constexpr double fluid_bytes_per_particle = 140.0; // fields + sort scratch, see docs/method.md
-constexpr double solid_bytes_per_particle = 110.0;
+// the fields, the pair sum's 1/rho and phase, the sort's order and cells (docs/method.md §1.11)
+constexpr double fluid_bytes_per_particle = 135.0;
+constexpr double solid_bytes_per_particle = 100.0;
 
 struct CaseFigures {
   std::size_t water = 0, air = 0, tank = 0, body = 0;
