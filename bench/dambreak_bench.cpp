@@ -11,8 +11,8 @@
 #include "slamsph/solver/solver.hpp"
 
 #include <fmt/format.h>
-#include <omp.h>
 #include <malloc.h>
+#include <omp.h>
 #include <sys/resource.h>
 
 #include <algorithm>
