@@ -66,3 +66,14 @@ TEST(ChunkRuns, RunsOutOfOrderAreRefused) {
   EXPECT_THROW(ChunkRuns({1, 5}, 9), std::invalid_argument);
   EXPECT_THROW(ChunkRuns({0, 10}, 9), std::invalid_argument);
 }
+
+TEST(ChunkRuns, RunsByParticleShareStartWhereTheStaticSharesStart) {
+  // chunks of 10 particles each; two threads share 50 particles as [0, 25) and [25, 50)
+  const auto first_particle = [](std::size_t chunk) { return 10 * chunk; };
+  ChunkRuns runs = ChunkRuns::by_particle_share(5, 50, 2, first_particle);
+  std::vector<std::size_t> taken;
+  while (const auto chunk = runs.next(0))
+    taken.push_back(*chunk);
+  // thread 0's run is the chunks that start before particle 25; then run 1 from its back
+  EXPECT_EQ(taken, (std::vector<std::size_t>{0, 1, 2, 4, 3}));
+}

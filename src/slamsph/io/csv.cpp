@@ -28,6 +28,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 }
 
 std::optional<std::string> read_whole_file(const std::filesystem::path& path) {
+  std::error_code error; // (a directory opens, and its "size" is no file's)
+  if (!std::filesystem::is_regular_file(path, error)) return std::nullopt;
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return std::nullopt;
   // read into a string of the file's size: a stream buffer and its copy would hold it twice

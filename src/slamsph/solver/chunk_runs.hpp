@@ -31,6 +31,28 @@ public:
     }
   }
 
+  /// Runs for `team` threads over `chunks` chunks of particles in their order, chunk j's starting
+  /// at first_particle(j) (not decreasing): thread t's run starts at the first chunk that starts
+  /// at or after particles t / team, the share of the particles that schedule(static) gives it.
+  template <class FirstParticle>
+  static ChunkRuns by_particle_share(std::size_t chunks, std::size_t particles, std::size_t team,
+                                     FirstParticle first_particle) {
+    std::vector<std::size_t> run_begin(team);
+    for (std::size_t t = 0; t < team; ++t) {
+      const std::size_t share_begin = particles * t / team;
+      std::size_t low = 0, high = chunks;
+      while (low < high) {
+        const std::size_t middle = (low + high) / 2;
+        if (first_particle(middle) < share_begin)
+          low = middle + 1;
+        else
+          high = middle;
+      }
+      run_begin[t] = low;
+    }
+    return ChunkRuns(run_begin, chunks);
+  }
+
   /// The next chunk for `thread` (below the number of runs), or none once every chunk is taken.
   std::optional<std::size_t> next(std::size_t thread) {
     if (const auto own = take(runs_[thread], true)) return own;

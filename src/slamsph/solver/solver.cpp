@@ -324,19 +324,9 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     const auto runs_of_rows = [&](int parity) {
       const std::size_t count =
           rows > parity ? static_cast<std::size_t>((rows - parity + 1) / 2) : 0;
-      std::vector<std::size_t> run_begin(team);
-      for (std::size_t t = 0; t < team; ++t) {
-        std::size_t low = 0, high = count;
-        while (low < high) { // the first row of the parity that starts at or after n t / team
-          const std::size_t middle = (low + high) / 2;
-          if (fluid_grid_.row_begin(parity + 2 * static_cast<int>(middle)) < n * t / team)
-            low = middle + 1;
-          else
-            high = middle;
-        }
-        run_begin[t] = low;
-      }
-      return ChunkRuns(run_begin, count);
+      return ChunkRuns::by_particle_share(count, n, team, [&](std::size_t j) {
+        return std::size_t{fluid_grid_.row_begin(parity + 2 * static_cast<int>(j))};
+      });
     };
     std::array<ChunkRuns, 2> row_runs{runs_of_rows(0), runs_of_rows(1)};
 #pragma omp parallel num_threads(team_size)
@@ -407,22 +397,9 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
   const std::size_t chunks = (cells + chunk - 1) / chunk;
   power_per_chunk_.assign(chunks, 0.0);
   const double damping = velocity_damping(dt);
-  // the first chunk whose particles start at or after particle `first` (chunks, if none)
-  const auto first_chunk_from = [&](std::size_t first) {
-    std::size_t low = 0, high = chunks;
-    while (low < high) {
-      const std::size_t middle = (low + high) / 2;
-      if (fluid_grid_.cell_begin(middle * chunk) < first)
-        low = middle + 1;
-      else
-        high = middle;
-    }
-    return low;
-  };
-  std::vector<std::size_t> run_begin(team);
-  for (std::size_t t = 0; t < team; ++t)
-    run_begin[t] = first_chunk_from(n * t / team);
-  ChunkRuns runs(run_begin, chunks);
+  ChunkRuns runs = ChunkRuns::by_particle_share(chunks, n, team, [&](std::size_t chunk_index) {
+    return std::size_t{fluid_grid_.cell_begin(chunk_index * chunk)};
+  });
 #pragma omp parallel num_threads(team_size) reduction(min : first_too_close, closest_r2)
   {
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
