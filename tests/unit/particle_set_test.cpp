@@ -15,7 +15,7 @@ using namespace slamsph;
 
 namespace {
 
-// A permutation of n with no fixed point and no short cycle a field could survive by luck.
+// A shuffled order of n (a few fixed points are likely; the other particles all move).
 std::vector<std::uint32_t> shuffled_order(std::size_t n) {
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
