@@ -21,12 +21,16 @@ namespace {
 struct Cloud {
   std::vector<Vec<2>> position, velocity;
   std::vector<double> density, inverse_density, pressure, alpha, phase_index;
+  std::vector<double> nu; // alpha h c / 8 of the particle's phase, as the pair sum reads it
 };
 
 constexpr double h = 0.01;
 constexpr double rest_density[2] = {1000.0, 1.29};
 constexpr double sound_speed[2] = {14.0, 140.0};
 constexpr double particle_mass[2] = {1000.0 * 1e-4, 1.29 * 1e-4};
+double nu_per_alpha(int phase) {
+  return h * sound_speed[phase] / 8.0;
+}
 
 // n particles, about half air, in a square of side 5h (so that some candidates lie beyond 2h)
 Cloud make_cloud(std::size_t n, unsigned seed) {
@@ -43,6 +47,7 @@ Cloud make_cloud(std::size_t n, unsigned seed) {
     c.pressure.push_back(rest_density[phase] * 100.0 * (unit(random) - 0.3));
     c.alpha.push_back(0.05 + 0.5 * unit(random));
     c.phase_index.push_back(phase);
+    c.nu.push_back(c.alpha.back() * nu_per_alpha(phase));
   }
   return c;
 }
@@ -52,8 +57,6 @@ FluidPairConstants constants_for(int phase, bool approaching_only,
   FluidPairConstants k;
   k.own_mass = particle_mass[phase];
   k.other_mass = particle_mass[1 - phase];
-  k.own_nu_per_alpha = h * sound_speed[phase] / 8.0;
-  k.other_nu_per_alpha = h * sound_speed[1 - phase] / 8.0;
   k.unlike_interface_coefficient = interface_coefficient(0.08, rest_density[0], rest_density[1]);
   k.r_min = 0.1 * h;
   k.eight_over_smoothing_length = 8.0 / h;
@@ -140,7 +143,7 @@ Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<Candida
 // The cloud's fields rounded to float, as the solver's single-precision mirrors hold them.
 struct SingleCloud {
   std::vector<std::array<float, 2>> velocity;
-  std::vector<float> density, inverse_density, pressure, alpha, phase_index;
+  std::vector<float> density, inverse_density, pressure, nu, phase_index;
   explicit SingleCloud(const Cloud& c) {
     for (std::size_t i = 0; i < c.position.size(); ++i) {
       velocity.push_back(
@@ -148,7 +151,9 @@ struct SingleCloud {
       density.push_back(static_cast<float>(c.density[i]));
       inverse_density.push_back(static_cast<float>(c.inverse_density[i]));
       pressure.push_back(static_cast<float>(c.pressure[i]));
-      alpha.push_back(static_cast<float>(c.alpha[i]));
+      // as the solver rounds it: float(alpha) float(h c / 8), in float
+      nu.push_back(static_cast<float>(c.alpha[i]) *
+                   static_cast<float>(nu_per_alpha(static_cast<int>(c.phase_index[i]))));
       phase_index.push_back(static_cast<float>(c.phase_index[i]));
     }
   }
@@ -163,12 +168,12 @@ void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges
                        bool approaching_only, double background_pressure = 0.0,
                        bool single_precision = false) {
   FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
-                            c.inverse_density.data(), c.pressure.data(), c.alpha.data(),
+                            c.inverse_density.data(), c.pressure.data(), c.nu.data(),
                             c.phase_index.data(),     c.position.size()};
   const SingleCloud single(c);
   FluidPairFields<2, float> single_fields{c.position.data(),         single.velocity.data(),
                                           single.density.data(),     single.inverse_density.data(),
-                                          single.pressure.data(),    single.alpha.data(),
+                                          single.pressure.data(),    single.nu.data(),
                                           single.phase_index.data(), c.position.size()};
   const double tolerance = single_precision ? 3e-6 : 1e-13;
   const WendlandC2<2> kernel(h);
@@ -245,10 +250,11 @@ TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {
     c.inverse_density.push_back(far.inverse_density[i]);
     c.pressure.push_back(far.pressure[i]);
     c.alpha.push_back(far.alpha[i]);
+    c.nu.push_back(far.nu[i]);
     c.phase_index.push_back(far.phase_index[i]);
   }
   FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
-                            c.inverse_density.data(), c.pressure.data(), c.alpha.data(),
+                            c.inverse_density.data(), c.pressure.data(), c.nu.data(),
                             c.phase_index.data(),     c.position.size()};
   const WendlandC2<2> kernel(h);
   const std::vector<CandidateRange> near_only{{0, 24}}, with_far{{0, 48}};
@@ -308,6 +314,7 @@ Cloud rounded_to_float(const Cloud& c) {
     rounded.inverse_density[i] = round(c.inverse_density[i]);
     rounded.pressure[i] = round(c.pressure[i]);
     rounded.alpha[i] = round(c.alpha[i]);
+    rounded.nu[i] = rounded.alpha[i] * nu_per_alpha(static_cast<int>(c.phase_index[i]));
   }
   return rounded;
 }
@@ -329,11 +336,11 @@ void expect_symmetric_sums_match(const Cloud& cloud, bool approaching_only, bool
   if constexpr (std::is_same_v<Real, float>)
     fields = {c.position.data(),         single.velocity.data(),
               single.density.data(),     single.inverse_density.data(),
-              single.pressure.data(),    single.alpha.data(),
+              single.pressure.data(),    single.nu.data(),
               single.phase_index.data(), n};
   else
     fields = {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
-              c.pressure.data(), c.alpha.data(),    c.phase_index.data(), n};
+              c.pressure.data(), c.nu.data(),       c.phase_index.data(), n};
   std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
   std::vector<Real> density_rate(n);
   FluidPairAccumulators<2, Real> accumulators{{acceleration[0].data(), acceleration[1].data()},

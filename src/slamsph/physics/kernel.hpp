@@ -15,13 +15,15 @@ struct WendlandC2 {
   static_assert(Dim == 2 || Dim == 3, "Wendland C2 is defined here for 2D and 3D");
 
   double smoothing_length;
-  double normalisation;            // alpha_d / h^Dim
-  double inverse_smoothing_length; // 1/h, so that q = r/h needs no division in the pair loop
-  double gradient_normalisation;   // -5 alpha_d / h^2 (gradient_factor below)
+  double normalisation;                 // alpha_d / h^Dim
+  double inverse_smoothing_length;      // 1/h, so that q = r/h needs no division in the pair loop
+  double gradient_normalisation;        // -5 alpha_d / h^2 (gradient_factor below)
+  double half_inverse_smoothing_length; // 1/(2h), exactly half of 1/h
 
   explicit WendlandC2(double h)
       : smoothing_length(h), normalisation(alpha(h)), inverse_smoothing_length(1.0 / h),
-        gradient_normalisation(-5.0 * alpha(h) / (h * h)) {}
+        gradient_normalisation(-5.0 * alpha(h) / (h * h)),
+        half_inverse_smoothing_length(0.5 * inverse_smoothing_length) {}
 
   static constexpr double alpha(double h) {
     if constexpr (Dim == 2)
@@ -52,9 +54,10 @@ struct WendlandC2 {
 
   /// The same F(r) without a branch, for SIMD pair loops: (1 - q/2) is clamped at zero, so F is
   /// exactly zero for q >= 2. Real is double, or float for the single-precision pair sum.
+  /// (q/2 as r times half of 1/h: the same rounded product as (r/2)(1/h), one product fewer.)
   template <typename Real>
   Real gradient_factor_unchecked(Real r) const {
-    const Real s = std::max(Real(1) - Real(0.5) * r * Real(inverse_smoothing_length), Real(0));
+    const Real s = std::max(Real(1) - r * Real(half_inverse_smoothing_length), Real(0));
     return Real(gradient_normalisation) * s * s * s;
   }
 

@@ -42,7 +42,7 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   const Real* density = fields.density;
   const Real* inverse_density = fields.inverse_density;
   const Real* pressure = fields.pressure;
-  const Real* alpha = fields.alpha;
+  const Real* nu = fields.nu;
   const Real* phase_index = fields.phase_index;
   const Vec<Dim> x_a = particle.position;
   std::array<Real, Dim> v_a;
@@ -57,8 +57,6 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   const Real phase_a = Real(particle.phase_index);
   // local copies: a select between two loads from memory would keep a branch in the loop
   const Real own_mass = Real(constants.own_mass), other_mass = Real(constants.other_mass);
-  const Real own_nu_per_alpha = Real(constants.own_nu_per_alpha);
-  const Real other_nu_per_alpha = Real(constants.other_nu_per_alpha);
   const Real unlike_interface_coefficient = Real(constants.unlike_interface_coefficient);
   const Real r_min = Real(constants.r_min);
   const Real eight_over_h = Real(constants.eight_over_smoothing_length);
@@ -98,7 +96,7 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
     const Real inverse_rho_b = inverse_density[b];
     const bool like_phase = phase_index[b] == phase_a;
     const Real mass_b = like_phase ? own_mass : other_mass;
-    const Real nu_b = alpha[b] * (like_phase ? own_nu_per_alpha : other_nu_per_alpha);
+    const Real nu_b = nu[b];
 
     density_rate_lanes[lane] +=
         continuity_term(rho_a, mass_b * inverse_rho_b, grad_factor * v_dot_x);

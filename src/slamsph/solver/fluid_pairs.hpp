@@ -35,7 +35,7 @@ struct FluidPairFields {
   const Real* density = nullptr;                     // rho^{n+1/2}
   const Real* inverse_density = nullptr;
   const Real* pressure = nullptr;
-  const Real* alpha = nullptr;
+  const Real* nu = nullptr;          // nu_b = alpha_b h c_b / 8, of the particle's own phase
   const Real* phase_index = nullptr; // the phase as a Real: one lane width in the loop
   std::size_t count = 0;
 };
@@ -43,7 +43,6 @@ struct FluidPairFields {
 /// The constants of the sum for one particle's phase ("own") and the other phase.
 struct FluidPairConstants {
   double own_mass = 0.0, other_mass = 0.0;
-  double own_nu_per_alpha = 0.0, other_nu_per_alpha = 0.0; // nu_i / alpha_i = h c_i / 8
   double unlike_interface_coefficient = 0.0; // eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)|
   double r_min = 0.0;                        // floor of r in the viscosity term
   double eight_over_smoothing_length = 0.0;

@@ -47,8 +47,8 @@ private:
 };
 
 constexpr double touchdown_stop_fraction = 0.9; // time.stop_after_touchdown: 10 % below the peak
-// the fields, the pair sum's 1/rho and phase, the sort's order and cells (docs/method.md §1.11)
-constexpr double fluid_bytes_per_particle = 135.0;
+// the fields, the pair sum's 1/rho, nu and phase, the sort's order and cells (docs/method.md §1.11)
+constexpr double fluid_bytes_per_particle = 143.0;
 constexpr double solid_bytes_per_particle = 100.0;
 
 struct CaseFigures {

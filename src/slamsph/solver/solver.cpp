@@ -203,19 +203,26 @@ void Solver<Dim>::compute_pressure() {
   auto& single = single_;
   if (single_precision) {
     single.velocity.resize(n);
-    for (auto* field : {&single.density, &single.inverse_density, &single.pressure, &single.alpha,
+    for (auto* field : {&single.density, &single.inverse_density, &single.pressure, &single.nu,
                         &single.phase_index})
       field->resize(n);
   } else {
     inverse_density_.resize(n);
+    nu_.resize(n);
     phase_index_.resize(n);
   }
+  // nu_b of every particle once per step, not in each of its pairs; in float as the float pair
+  // sum formed it, float(alpha) float(h c / 8) in float
+  std::array<double, phase_count> nu_per_alpha_of{};
+  for (int p = 0; p < phase_count; ++p)
+    nu_per_alpha_of[static_cast<std::size_t>(p)] = phase_nu_per_alpha(p);
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
     const double inverse_density = 1.0 / f.density_mid[a];
     if (!single_precision) {
       inverse_density_[a] = inverse_density;
+      nu_[a] = f.alpha[a] * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
       phase_index_[a] = static_cast<double>(f.phase[a]);
       continue;
     }
@@ -225,7 +232,8 @@ void Solver<Dim>::compute_pressure() {
     single.density[a] = static_cast<float>(f.density_mid[a]);
     single.inverse_density[a] = static_cast<float>(inverse_density);
     single.pressure[a] = static_cast<float>(f.pressure[a]);
-    single.alpha[a] = static_cast<float>(f.alpha[a]);
+    single.nu[a] = static_cast<float>(f.alpha[a]) *
+                   static_cast<float>(nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])]);
     single.phase_index[a] = static_cast<float>(f.phase[a]);
   }
 }
@@ -245,7 +253,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
   std::array<double, phase_count> sound_speed{}, nu_per_alpha{}, wall_nu_per_alpha{}, mass{};
   for (int p = 0; p < phase_count; ++p) {
     sound_speed[p] = scene_.phases[p].sound_speed;
-    nu_per_alpha[p] = h * scene_.phases[p].sound_speed / 8.0; // nu_i = alpha_i h c_i / 8
+    nu_per_alpha[p] = phase_nu_per_alpha(p); // nu_i = alpha_i h c_i / 8
     wall_nu_per_alpha[p] = wall_viscosity_factor(p) * nu_per_alpha[p];
     mass[p] = scene_.phases[p].particle_mass;
   }
@@ -255,8 +263,6 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     FluidPairConstants& k = pair_constants[static_cast<std::size_t>(p)];
     k.own_mass = mass[p];
     k.other_mass = mass[1 - p];
-    k.own_nu_per_alpha = nu_per_alpha[p];
-    k.other_nu_per_alpha = nu_per_alpha[1 - p];
     k.unlike_interface_coefficient = interface_coefficient(
         settings_.epsilon, scene_.phases[p].rest_density, scene_.phases[1 - p].rest_density);
     k.r_min = r_min;
@@ -270,7 +276,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
   fields.density = f.density_mid.data();
   fields.inverse_density = inverse_density_.data();
   fields.pressure = f.pressure.data();
-  fields.alpha = f.alpha.data();
+  fields.nu = nu_.data();
   fields.phase_index = phase_index_.data();
   fields.count = n;
   FluidPairFields<Dim, float> single_fields;
@@ -281,7 +287,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     single_fields.density = single_.density.data();
     single_fields.inverse_density = single_.inverse_density.data();
     single_fields.pressure = single_.pressure.data();
-    single_fields.alpha = single_.alpha.data();
+    single_fields.nu = single_.nu.data();
     single_fields.phase_index = single_.phase_index.data();
     single_fields.count = n;
   }

@@ -153,6 +153,10 @@ private:
     return (scene_.fluid.velocity[a] + dt * scene_.fluid.acceleration[a]) * damping;
   }
   double switched_alpha(std::size_t a, double dt) const;
+  // nu_i / alpha_i = h c_i / 8 (paper eq. 7), for phase i
+  double phase_nu_per_alpha(int phase) const {
+    return settings_.smoothing_length * scene_.phases[phase].sound_speed / 8.0;
+  }
   // 1, or 0 for a phase whose physics.<phase>_wall_viscosity is false: the factor on nu in the
   // boundary viscosity, the same on the fluid side and on the reaction
   double wall_viscosity_factor(int phase) const {
@@ -180,12 +184,13 @@ private:
   std::vector<double> solid_scalar_scratch_;
   // Set with the pressure for the pair sum in double (physics.pair_precision = "double"):
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle
+  std::vector<double> nu_;              // nu = alpha h c / 8 of the particle's phase
   std::vector<double> phase_index_; // the phase as a double, so the SIMD loop has one lane width
   // What the single-precision pair sum reads, rounded to float with the pressure each step
   // (filled only with physics.pair_precision = "float")
   struct SinglePrecisionFields {
     std::vector<std::array<float, Dim>> velocity;
-    std::vector<float> density, inverse_density, pressure, alpha, phase_index;
+    std::vector<float> density, inverse_density, pressure, nu, phase_index;
   } single_;
   // The symmetric pair sum's totals per fluid particle (physics.pair_sum = "symmetric"), in the
   // pair arithmetic's type: the accumulators of add_fluid_pairs_symmetric
