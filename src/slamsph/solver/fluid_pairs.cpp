@@ -139,18 +139,22 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   using InPlace = std::conditional_t<Symmetric, ReactionsTo<Reactions::to_accumulators>,
                                      ReactionsTo<Reactions::none>>;
 
-  // Whether any of the `lanes` candidates from `group` on lies within 2h (1 + 1e-4) of a, by
-  // x_ab in double as the pair terms form it. In the gather form a group with none is skipped: it
-  // adds exactly nothing. Beyond that radius the kernel's s = 1 - r/(2h) is negative in every
-  // lane, in double and in float (r, rounded to Real, and r/(2h) are within 1e-6 of exact), so
-  // grad_a W_ab = 0 and every term is +0 or -0; a running sum starts at +0 and so is never -0,
-  // and adding a zero leaves it unchanged to the bit. About 30 % of the gather's groups of 8 lie
-  // entirely beyond the support; of the symmetric form's groups of 16, whose ranges start after
-  // a, 4 %: too few to pay for the test (docs/performance.md).
+  // Whether any of the candidates in lanes [lane_first, lane_end) of the group that starts at
+  // `group` lies within 2h (1 + 1e-4) of a, by x_ab in double as the pair terms form it. In the
+  // gather form a group with none is skipped: it adds exactly nothing (its other lanes, the
+  // padding of a range's last group, are weighted 0). Beyond that radius the kernel's s = 1 -
+  // r/(2h) is negative in every lane, in double and in float (r, rounded to Real, and r/(2h) are
+  // within 1e-6 of exact), so grad_a W_ab = 0 and every term is +0 or -0; a running sum starts at
+  // +0 and so is never -0, and adding a zero leaves it unchanged to the bit. About a third of the
+  // gather's groups of 8 hold no candidate within the support (scripts/pair_lanes.py; testing the
+  // padding lanes of a range's last group too evaluated 8 % more groups); of the symmetric form's
+  // groups of 16, whose ranges start after a, 4 %: too few to pay for the test
+  // (docs/performance.md).
   constexpr bool skip_far_groups = !Symmetric;
   const double skip_radius = 1.0001 * kernel.support_radius();
   const double skip_radius_squared = skip_radius * skip_radius;
-  const auto any_near = [&](std::size_t group) __attribute__((always_inline)) {
+  const auto any_near = [&](std::size_t group, int lane_first, int lane_end)
+      __attribute__((always_inline)) {
     if constexpr (!skip_far_groups) {
       return true;
     } else {
@@ -169,7 +173,9 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
           const double x_ab = x_a[d] - position[b][d];
           r_squared += x_ab * x_ab;
         }
-        closest_squared = std::min(closest_squared, r_squared);
+        const bool in_range = (lane >= lane_first) & (lane < lane_end);
+        closest_squared = std::min(closest_squared,
+                                   in_range ? r_squared : std::numeric_limits<double>::infinity());
       }
 #if defined(__clang__)
 #pragma clang diagnostic pop
@@ -183,7 +189,7 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
     const std::size_t end = ranges[range].end;
     std::size_t first = ranges[range].begin; // 64-bit indices: the loads are seen as contiguous
     for (; first + lanes <= end; first += lanes) {
-      if (!any_near(first)) continue;
+      if (!any_near(first, 0, lanes)) continue;
 #pragma omp simd
       for (int lane = 0; lane < lanes; ++lane)
         add_pair(lane, first + static_cast<std::size_t>(lane), Real(1), InPlace{});
@@ -193,9 +199,9 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
       // The range's last, partial group, as the `lanes` particles that end where the range
       // ends (or start at 0): contiguous loads, and the lanes outside [first, end) count zero.
       const std::size_t group = std::min<std::size_t>(end >= lanes ? end - lanes : 0, n - lanes);
-      if (!any_near(group)) continue;
       const int lane_first = static_cast<int>(first - group);
       const int lane_end = static_cast<int>(end - group);
+      if (!any_near(group, lane_first, lane_end)) continue;
       // In the symmetric form b's terms are added in place where no other thread may be
       // writing to the group (the padding lanes add exactly zero), else lane by lane.
       if (!Symmetric ||
