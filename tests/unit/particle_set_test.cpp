@@ -1,6 +1,8 @@
 // The reorder before the force pass (particles/particle_set.hpp): every field that the force pass
 // reads is permuted as new[i] = old[order[i]], while the fields it overwrites (the fluid's rates,
-// the solids' reactions) serve as the permutations' scratch and keep their size.
+// the solids' reactions) serve as the permutations' scratch and keep their size. Both ways of
+// permuting are checked: the whole field into a new buffer (an order that moves most blocks),
+// and only the moved blocks in place (an order that is the identity in most blocks).
 #include "slamsph/particles/particle_set.hpp"
 
 #include <gtest/gtest.h>
@@ -24,10 +26,24 @@ std::vector<std::uint32_t> shuffled_order(std::size_t n) {
   return order;
 }
 
-} // namespace
+// An order of n = 10 blocks and a partial one that is the identity but in blocks 2, 4, 6 and 10:
+// a swap inside block 2, a cycle through blocks 4 and 6 (each reads from the other), and the
+// last, partial block reversed.
+constexpr std::size_t block = detail::permutation_block;
+constexpr std::size_t locally_moved_size = 10 * block + 300;
+std::vector<std::uint32_t> locally_moved_order() {
+  std::vector<std::uint32_t> order(locally_moved_size);
+  std::iota(order.begin(), order.end(), 0u);
+  std::swap(order[2 * block + 7], order[2 * block + 900]);
+  const auto a = static_cast<std::uint32_t>(4 * block + 1);
+  const auto b = static_cast<std::uint32_t>(6 * block + 2),
+             c = static_cast<std::uint32_t>(6 * block + 1000);
+  order[a] = b, order[b] = c, order[c] = a;
+  std::reverse(order.begin() + 10 * block, order.end());
+  return order;
+}
 
-TEST(ParticleReorder, TheFluidFieldsTheForcePassReadsArePermuted) {
-  constexpr std::size_t n = 1000;
+void expect_fluid_fields_permuted(std::size_t n, const std::vector<std::uint32_t>& order) {
   FluidParticles<2> fluid;
   for (std::size_t i = 0; i < n; ++i) {
     const double value = static_cast<double>(i);
@@ -40,7 +56,6 @@ TEST(ParticleReorder, TheFluidFieldsTheForcePassReadsArePermuted) {
     fluid.density_rate[i] = 8 * value;
   }
   const FluidParticles<2> before = fluid;
-  const std::vector<std::uint32_t> order = shuffled_order(n);
   fluid.reorder_for_force_pass(order);
   ASSERT_EQ(fluid.size(), n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -62,8 +77,7 @@ TEST(ParticleReorder, TheFluidFieldsTheForcePassReadsArePermuted) {
   EXPECT_EQ(fluid.pressure.size(), n);
 }
 
-TEST(ParticleReorder, TheSolidFieldsArePermuted) {
-  constexpr std::size_t n = 700;
+void expect_solid_fields_permuted(std::size_t n, const std::vector<std::uint32_t>& order) {
   SolidParticles<2> solids;
   for (std::size_t i = 0; i < n; ++i) {
     const double value = static_cast<double>(i);
@@ -73,7 +87,6 @@ TEST(ParticleReorder, TheSolidFieldsArePermuted) {
     solids.force[i] = {{6 * value, 7 * value}};
   }
   const SolidParticles<2> before = solids;
-  const std::vector<std::uint32_t> order = shuffled_order(n);
   std::vector<double> scalar_scratch;
   solids.reorder_for_force_pass(order, scalar_scratch);
   ASSERT_EQ(solids.size(), n);
@@ -90,4 +103,35 @@ TEST(ParticleReorder, TheSolidFieldsArePermuted) {
     EXPECT_EQ(solids.id[i], before.id[old]) << i;
   }
   EXPECT_EQ(solids.force.size(), n); // the reactions overwrite it for every particle
+}
+
+} // namespace
+
+TEST(ParticleReorder, TheFluidFieldsTheForcePassReadsArePermuted) {
+  ASSERT_TRUE(detail::moved_blocks(shuffled_order(1000)).whole());
+  expect_fluid_fields_permuted(1000, shuffled_order(1000));
+  expect_fluid_fields_permuted(3 * block + 5, shuffled_order(3 * block + 5));
+}
+
+TEST(ParticleReorder, TheSolidFieldsArePermuted) {
+  expect_solid_fields_permuted(700, shuffled_order(700));
+}
+
+TEST(ParticleReorder, OnlyTheBlocksAnOrderMovesAreListed) {
+  const detail::MovedBlocks moved = detail::moved_blocks(locally_moved_order());
+  EXPECT_EQ(moved.block_count, 11u);
+  EXPECT_EQ(moved.blocks, (std::vector<std::uint32_t>{2, 4, 6, 10}));
+  EXPECT_FALSE(moved.whole());
+  std::vector<std::uint32_t> identity(2 * block + 1);
+  std::iota(identity.begin(), identity.end(), 0u);
+  EXPECT_TRUE(detail::moved_blocks(identity).blocks.empty());
+}
+
+TEST(ParticleReorder, TheMovedBlocksArePermutedInPlace) {
+  expect_fluid_fields_permuted(locally_moved_size, locally_moved_order());
+  expect_solid_fields_permuted(locally_moved_size, locally_moved_order());
+  // the identity leaves every field as it is
+  std::vector<std::uint32_t> identity(locally_moved_size);
+  std::iota(identity.begin(), identity.end(), 0u);
+  expect_fluid_fields_permuted(locally_moved_size, identity);
 }

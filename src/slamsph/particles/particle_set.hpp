@@ -3,8 +3,10 @@
 
 #include "slamsph/core/vec.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace slamsph {
@@ -107,33 +109,98 @@ struct SolidParticles {
 };
 
 namespace detail {
+/// Indices per block of a reorder: the blocks in which a sort's order is the identity stay in
+/// place (most of them, where the fluid is still: 90 % over a P45 run at dp 0.01).
+inline constexpr std::size_t permutation_block = 1024;
+
+/// The blocks of `permutation_block` indices that hold an i with order[i] != i, in increasing
+/// order, out of `block_count`.
+struct MovedBlocks {
+  std::vector<std::uint32_t> blocks;
+  std::size_t block_count = 0;
+  /// Whether to permute the whole field into a new buffer (one copy of every block) rather than
+  /// the moved blocks in place (two copies of each: out to the scratch and back).
+  bool whole() const { return 2 * blocks.size() > block_count; }
+};
+
+inline MovedBlocks moved_blocks(const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  MovedBlocks moved;
+  moved.block_count = (n + permutation_block - 1) / permutation_block;
+  std::vector<std::uint8_t> is_moved(moved.block_count);
+#pragma omp parallel for schedule(static)
+  for (std::size_t block = 0; block < moved.block_count; ++block) {
+    const std::size_t begin = block * permutation_block;
+    const std::size_t end = std::min(n, begin + permutation_block);
+    bool any = false;
+    for (std::size_t i = begin; i < end; ++i)
+      any = any || order[i] != i;
+    is_moved[block] = any ? 1 : 0;
+  }
+  for (std::size_t block = 0; block < moved.block_count; ++block)
+    if (is_moved[block]) moved.blocks.push_back(static_cast<std::uint32_t>(block));
+  return moved;
+}
+
+/// new[i] = old[order[i]]. Outside the moved blocks order[i] = i; inside them every i is
+/// gathered into the scratch (block k of the moved list at k * permutation_block) before any is
+/// copied back, since a block may read from another.
 template <class T>
 void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order,
-             std::vector<T>& scratch) {
-  scratch.resize(field.size());
+             const MovedBlocks& moved, std::vector<T>& scratch) {
   const std::size_t n = field.size();
+  if (moved.whole()) {
+    scratch.resize(n);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    scratch[i] = field[order[i]];
-  field.swap(scratch);
+    for (std::size_t i = 0; i < n; ++i)
+      scratch[i] = field[order[i]];
+    field.swap(scratch);
+    return;
+  }
+  const std::size_t moved_count = moved.blocks.size();
+  if (moved_count == 0) return;
+  // (at most half the blocks, so the compact scratch fits in n)
+  if (scratch.size() < moved_count * permutation_block)
+    scratch.resize(moved_count * permutation_block);
+  const auto block_range = [&](std::size_t k) {
+    const std::size_t begin = std::size_t{moved.blocks[k]} * permutation_block;
+    return std::pair<std::size_t, std::size_t>{begin, std::min(n, begin + permutation_block)};
+  };
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < moved_count; ++k) {
+      const auto [begin, end] = block_range(k);
+      for (std::size_t i = begin; i < end; ++i)
+        scratch[k * permutation_block + (i - begin)] = field[order[i]];
+    }
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < moved_count; ++k) {
+      const auto [begin, end] = block_range(k);
+      for (std::size_t i = begin; i < end; ++i)
+        field[i] = scratch[k * permutation_block + (i - begin)];
+    }
+  }
 }
 template <class T>
-void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
+void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order,
+             const MovedBlocks& moved) {
   std::vector<T> scratch;
-  permute(field, order, scratch);
+  permute(field, order, moved, scratch);
 }
 } // namespace detail
 
 template <int Dim>
 void FluidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order) {
-  detail::permute(position, order, acceleration);
-  detail::permute(velocity, order, acceleration);
-  detail::permute(velocity_predicted, order, acceleration);
-  detail::permute(density, order, density_rate);
-  detail::permute(density_mid, order, density_rate);
-  detail::permute(alpha, order, density_rate);
-  detail::permute(phase, order);
-  detail::permute(id, order);
+  const detail::MovedBlocks moved = detail::moved_blocks(order);
+  detail::permute(position, order, moved, acceleration);
+  detail::permute(velocity, order, moved, acceleration);
+  detail::permute(velocity_predicted, order, moved, acceleration);
+  detail::permute(density, order, moved, density_rate);
+  detail::permute(density_mid, order, moved, density_rate);
+  detail::permute(alpha, order, moved, density_rate);
+  detail::permute(phase, order, moved);
+  detail::permute(id, order, moved);
 }
 
 template <int Dim>
@@ -147,13 +214,14 @@ void FluidParticles<Dim>::shrink_to_fit() {
 template <int Dim>
 void SolidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order,
                                                  std::vector<double>& ss) {
-  detail::permute(position, order, force);
-  detail::permute(velocity, order, force);
-  detail::permute(body_offset, order, force);
-  detail::permute(mass, order, ss);
-  detail::permute(density, order, ss);
-  detail::permute(body, order);
-  detail::permute(id, order);
+  const detail::MovedBlocks moved = detail::moved_blocks(order);
+  detail::permute(position, order, moved, force);
+  detail::permute(velocity, order, moved, force);
+  detail::permute(body_offset, order, moved, force);
+  detail::permute(mass, order, moved, ss);
+  detail::permute(density, order, moved, ss);
+  detail::permute(body, order, moved);
+  detail::permute(id, order, moved);
 }
 
 template <int Dim>
