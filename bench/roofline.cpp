@@ -1,6 +1,9 @@
 // The machine's ceilings for docs/performance.md: double-precision arithmetic peak from an FMA
 // loop (AVX2+FMA where the CPU has it, and the SSE2 baseline that the default build targets), and
-// the copy bandwidth of a large array, each on 1 and on all threads. Median of 5; figures only.
+// the copy bandwidth of a large array, each on 1 and on all threads; and, where the CPU has
+// AVX-512, the throughput and the latency of an 8-lane multiply, division and square root (the
+// pair sum's instructions), on 1 thread. Median of 5; figures only.
+#include <immintrin.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -59,6 +62,40 @@ double mul_add_sse2(long n) {
   return sum;
 }
 
+// Chains independent chains of one 8-lane double instruction (AVX-512): a = a * b, a = c / a or
+// a = sqrt(a). 16 chains give the instruction's throughput, 1 chain its latency.
+enum class Instruction { multiply, divide, square_root };
+template <int Chains>
+__attribute__((target("avx512f"))) double avx512_chains(long n, Instruction instruction) {
+  __m512d acc[Chains];
+  for (int i = 0; i < Chains; ++i)
+    acc[i] = _mm512_set1_pd(1.0 + 1e-3 * i);
+  const __m512d b = _mm512_set1_pd(0.9999999), c = _mm512_set1_pd(1.0000001);
+  for (long k = 0; k < n; ++k)
+    for (int i = 0; i < Chains; ++i)
+      acc[i] = instruction == Instruction::multiply ? _mm512_mul_pd(acc[i], b)
+               : instruction == Instruction::divide ? _mm512_div_pd(c, acc[i])
+                                                    : _mm512_maskz_sqrt_pd(0xff, acc[i]);
+  double sum = 0;
+  for (int i = 0; i < Chains; ++i) {
+    double lanes[8];
+    _mm512_storeu_pd(lanes, acc[i]);
+    for (const double lane : lanes)
+      sum += lane;
+  }
+  return sum;
+}
+
+// ns per instruction: of the throughput (16 chains) or of the latency (1 chain)
+template <int Chains>
+double nanoseconds_per_instruction(Instruction instruction) {
+  const long n = iterations / Chains;
+  double sum = 0;
+  const double seconds = median_seconds([&] { sum += avx512_chains<Chains>(n, instruction); });
+  if (sum == 42.0) std::printf(" "); // keeps the loops from being optimised away
+  return seconds * 1e9 / (static_cast<double>(n) * Chains);
+}
+
 double flops_per_second(int threads, bool avx2) {
   std::vector<double> sums(static_cast<std::size_t>(threads));
   const double seconds = median_seconds([&] {
@@ -99,6 +136,20 @@ int main() {
     std::printf(", \"copy_gb_per_s\": %.2f}\n", copy_bytes_per_second(threads) / 1e9);
     std::fflush(stdout);
     if (all == 1) break;
+  }
+  if (__builtin_cpu_supports("avx512f")) {
+    for (const bool latency : {false, true}) {
+      const auto time = [&](Instruction instruction) {
+        return latency ? nanoseconds_per_instruction<1>(instruction)
+                       : nanoseconds_per_instruction<chains>(instruction);
+      };
+      std::printf("{\"threads\": 1, \"avx512_ns_per_instruction\": \"%s\", \"multiply\": %.3f, "
+                  "\"divide\": %.3f, \"square_root\": %.3f}\n",
+                  latency ? "latency (1 chain)" : "throughput (16 chains)",
+                  time(Instruction::multiply), time(Instruction::divide),
+                  time(Instruction::square_root));
+      std::fflush(stdout);
+    }
   }
   return 0;
 }
