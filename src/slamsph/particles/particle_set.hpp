@@ -50,7 +50,7 @@ struct FluidParticles {
   /// `acceleration`, `density_rate` and `pressure`, which it overwrites for every particle. The
   /// last step's rates F^{n-1/2} and D^{n-1/2} are read only by the drift, before the sort, so
   /// `acceleration` and `density_rate` serve as the permutations' scratch: afterwards they hold
-  /// old buffers of other fields until the force pass overwrites them.
+  /// old buffers or moved blocks of other fields until the force pass overwrites them.
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order);
   /// Frees the capacity that push_back left beyond size() (the scene is built particle by
   /// particle).
