@@ -506,8 +506,8 @@ void Solver<Dim>::compute_solid_reactions() {
   std::array<double, phase_count> sound_speed{}, wall_nu_per_alpha{}, mass{};
   for (int p = 0; p < phase_count; ++p) {
     sound_speed[p] = scene_.phases[p].sound_speed;
-    // nu_i = alpha_i h c_i / 8, as on the fluid side
-    wall_nu_per_alpha[p] = wall_viscosity_factor(p) * h * scene_.phases[p].sound_speed / 8.0;
+    // nu_i = alpha_i h c_i / 8, the same expression as on the fluid side
+    wall_nu_per_alpha[p] = wall_viscosity_factor(p) * phase_nu_per_alpha(p);
     mass[p] = scene_.phases[p].particle_mass;
   }
   const auto& kernel = kernel_;
