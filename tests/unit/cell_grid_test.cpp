@@ -149,6 +149,13 @@ TEST(CellGrid, SortIsTheStableSortByCellOnAnyNumberOfThreads) {
     std::vector<std::uint32_t> order_after_release;
     ASSERT_EQ(grid.sort(scattered, order_after_release), scattered.size()) << threads;
     EXPECT_EQ(order_after_release, expected) << threads << " threads, after the release";
+    // the particles' cells kept in a buffer the caller lends (the solver's dead pressure field,
+    // as doubles): the same order
+    std::vector<double> lent_cells;
+    std::vector<std::uint32_t> order_with_lent_cells;
+    ASSERT_EQ(grid.sort(scattered, order_with_lent_cells, lent_cells), scattered.size());
+    EXPECT_EQ(order_with_lent_cells, expected) << threads << " threads, the cells lent";
+    EXPECT_EQ(lent_cells.size(), scattered.size());
   }
   // particles outside the grid: the lowest index is reported, whichever thread meets it
   scattered[4100] = {{0.1, -0.01}};

@@ -58,7 +58,8 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
     velocity.insert(velocity.end(), {f.velocity[a][0], f.velocity[a][1], 0.0});
     pressure.push_back(tait_pressure(scene.phase_of(f.phase[a]), f.density[a]));
     density.push_back(f.density[a]);
-    alpha.push_back(f.alpha[a]);
+    // (a particle's own alpha only with the viscosity switch, else its phase's)
+    alpha.push_back(f.alpha.size() == f.size() ? f.alpha[a] : scene.phase_of(f.phase[a]).alpha);
     kind.push_back(f.phase[a] == Phase::water ? 0 : 1);
     id.push_back(f.id[a]);
   }

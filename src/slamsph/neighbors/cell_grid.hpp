@@ -84,8 +84,17 @@ public:
   /// does not depend on the thread count.
   [[nodiscard]] std::size_t sort(const std::vector<Vec<Dim>>& positions,
                                  std::vector<std::uint32_t>& order) {
+    return sort(positions, order, cell_of_particle_);
+  }
+  /// The same, with each particle's cell kept meanwhile in `cells` (resized to n): a buffer the
+  /// caller lends, such as a field of doubles that is dead until the force pass (a cell number
+  /// below 2^32 is exact in a double), so that the grid keeps no array of its own per particle.
+  template <class CellNumber>
+  [[nodiscard]] std::size_t sort(const std::vector<Vec<Dim>>& positions,
+                                 std::vector<std::uint32_t>& order,
+                                 std::vector<CellNumber>& cells) {
     const std::size_t n = positions.size();
-    cell_of_particle_.resize(n);
+    cells.resize(n);
     order.resize(n);
     std::size_t first_outside = n;
 #pragma omp parallel reduction(min : first_outside)
@@ -105,7 +114,7 @@ public:
         if (!coordinates_inside(positions[i], coordinates))
           first_outside = std::min(first_outside, i);
         const auto cell = static_cast<std::uint32_t>(linear_index(coordinates));
-        cell_of_particle_[i] = cell;
+        cells[i] = static_cast<CellNumber>(cell);
         ++cursor[cell];
       }
 #pragma omp barrier
@@ -135,7 +144,7 @@ public:
       if (block + 1 == blocks) cell_start_[cell_count_total_] = total;
 #pragma omp barrier
       for (std::size_t i = begin; i < end; ++i)
-        order[cursor[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
+        order[cursor[static_cast<std::uint32_t>(cells[i])]++] = static_cast<std::uint32_t>(i);
     }
     return first_outside;
   }
@@ -251,9 +260,9 @@ private:
   std::array<int, Dim> counts_{};
   std::size_t cell_count_total_ = 0;
   std::vector<std::uint32_t> cell_start_;
-  std::vector<std::uint32_t> cell_of_particle_;
-  std::vector<std::uint32_t> block_cursor_; // the sort's per-block counts and cursors
-  std::vector<std::uint32_t> block_total_;  // the sort's particles per thread's range of cells
+  std::vector<std::uint32_t> cell_of_particle_; // the particles' cells, unless the caller lends
+  std::vector<std::uint32_t> block_cursor_;     // the sort's per-block counts and cursors
+  std::vector<std::uint32_t> block_total_;      // the sort's particles per thread's range of cells
 };
 
 } // namespace slamsph

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -26,12 +27,19 @@ struct FluidParticles {
   std::vector<double> density_mid; // rho^{n+1/2}
   std::vector<double> density_rate;
   std::vector<double> pressure; // P(rho^{n+1/2}) of the last force evaluation
-  std::vector<double> alpha;    // viscosity coefficient (constant per phase, or switched)
+  std::vector<double> alpha;    // viscosity coefficient: kept by the solver only if switched
+                                // (Morris & Monaghan), else empty (each phase's own)
   std::vector<Phase> phase;
   std::vector<std::uint32_t> id; // stable identity across reorderings
 
   std::size_t size() const { return position.size(); }
 
+  /// Room for n particles in every field, so that add() does not reallocate up to n.
+  void reserve(std::size_t n) {
+    position.reserve(n), velocity.reserve(n), velocity_predicted.reserve(n);
+    acceleration.reserve(n), density.reserve(n), density_mid.reserve(n);
+    density_rate.reserve(n), pressure.reserve(n), alpha.reserve(n), phase.reserve(n), id.reserve(n);
+  }
   void add(const Vec<Dim>& x, Phase p, double rho) {
     position.push_back(x);
     velocity.push_back({});
@@ -49,8 +57,9 @@ struct FluidParticles {
   /// Applies new[i] = old[order[i]] to the fields that the force pass reads: all but
   /// `acceleration`, `density_rate` and `pressure`, which it overwrites for every particle. The
   /// last step's rates F^{n-1/2} and D^{n-1/2} are read only by the drift, before the sort, so
-  /// `acceleration` and `density_rate` serve as the permutations' scratch: afterwards they hold
-  /// old buffers or moved blocks of other fields until the force pass overwrites them.
+  /// `acceleration`, `density_rate` and `pressure` serve as the permutations' scratch (and
+  /// `pressure` as the sort's cells): afterwards they hold old buffers or moved blocks of other
+  /// fields until the force pass overwrites them.
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order);
   /// Frees the capacity that push_back left beyond size() (the scene is built particle by
   /// particle).
@@ -74,6 +83,11 @@ struct SolidParticles {
 
   std::size_t size() const { return position.size(); }
 
+  /// Room for n particles in every field, so that add() does not reallocate up to n.
+  void reserve(std::size_t n) {
+    position.reserve(n), velocity.reserve(n), body_offset.reserve(n), force.reserve(n);
+    mass.reserve(n), density.reserve(n), body.reserve(n), id.reserve(n);
+  }
   void add(const Vec<Dim>& x, double m, double rho, std::int32_t body_index,
            const Vec<Dim>& offset) {
     position.push_back(x);
@@ -88,7 +102,8 @@ struct SolidParticles {
 
   /// Applies new[i] = old[order[i]] to all fields but `force`, which the reactions overwrite
   /// for every particle (with NaN where not computed) and which serves as the scratch of the
-  /// vector fields' permutations.
+  /// vector fields' permutations; `scalar_scratch` serves the others (the body and the id held as
+  /// doubles).
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order,
                               std::vector<double>& scalar_scratch);
   void shrink_to_fit();
@@ -142,19 +157,45 @@ inline MovedBlocks moved_blocks(const std::vector<std::uint32_t>& order) {
   return moved;
 }
 
+/// A value of a field as its permutation's scratch of type S holds it, and back: the same value
+/// (an index or a phase is exact in a double).
+template <class S, class T>
+S to_scratch(T value) {
+  if constexpr (std::is_enum_v<T>)
+    return static_cast<S>(static_cast<std::underlying_type_t<T>>(value));
+  else
+    return static_cast<S>(value);
+}
+template <class T, class S>
+T from_scratch(S value) {
+  if constexpr (std::is_enum_v<T>)
+    return static_cast<T>(static_cast<std::underlying_type_t<T>>(value));
+  else
+    return static_cast<T>(value);
+}
+
 /// new[i] = old[order[i]]. Outside the moved blocks order[i] = i; inside them every i is
 /// gathered into the scratch (block k of the moved list at k * permutation_block) before any is
-/// copied back, since a block may read from another.
-template <class T>
+/// copied back, since a block may read from another. A scratch of the field's own type is
+/// swapped in where the whole field is permuted; one of another type S (a dead field of doubles
+/// lent for the phase and the id, which would otherwise need their own buffer each step) holds
+/// the values converted, and they are copied back.
+template <class T, class S>
 void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order,
-             const MovedBlocks& moved, std::vector<T>& scratch) {
+             const MovedBlocks& moved, std::vector<S>& scratch) {
   const std::size_t n = field.size();
   if (moved.whole()) {
     scratch.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-      scratch[i] = field[order[i]];
-    field.swap(scratch);
+      scratch[i] = to_scratch<S>(field[order[i]]);
+    if constexpr (std::is_same_v<T, S>) {
+      field.swap(scratch);
+    } else {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        field[i] = from_scratch<T>(scratch[i]);
+    }
     return;
   }
   const std::size_t moved_count = moved.blocks.size();
@@ -172,21 +213,15 @@ void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order,
     for (std::size_t k = 0; k < moved_count; ++k) {
       const auto [begin, end] = block_range(k);
       for (std::size_t i = begin; i < end; ++i)
-        scratch[k * permutation_block + (i - begin)] = field[order[i]];
+        scratch[k * permutation_block + (i - begin)] = to_scratch<S>(field[order[i]]);
     }
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < moved_count; ++k) {
       const auto [begin, end] = block_range(k);
       for (std::size_t i = begin; i < end; ++i)
-        field[i] = scratch[k * permutation_block + (i - begin)];
+        field[i] = from_scratch<T>(scratch[k * permutation_block + (i - begin)]);
     }
   }
-}
-template <class T>
-void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order,
-             const MovedBlocks& moved) {
-  std::vector<T> scratch;
-  permute(field, order, moved, scratch);
 }
 } // namespace detail
 
@@ -198,9 +233,9 @@ void FluidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t
   detail::permute(velocity_predicted, order, moved, acceleration);
   detail::permute(density, order, moved, density_rate);
   detail::permute(density_mid, order, moved, density_rate);
-  detail::permute(alpha, order, moved, density_rate);
-  detail::permute(phase, order, moved);
-  detail::permute(id, order, moved);
+  if (alpha.size() == size()) detail::permute(alpha, order, moved, density_rate);
+  detail::permute(phase, order, moved, pressure);
+  detail::permute(id, order, moved, pressure);
 }
 
 template <int Dim>
@@ -213,15 +248,15 @@ void FluidParticles<Dim>::shrink_to_fit() {
 
 template <int Dim>
 void SolidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t>& order,
-                                                 std::vector<double>& ss) {
+                                                 std::vector<double>& scalar_scratch) {
   const detail::MovedBlocks moved = detail::moved_blocks(order);
   detail::permute(position, order, moved, force);
   detail::permute(velocity, order, moved, force);
   detail::permute(body_offset, order, moved, force);
-  detail::permute(mass, order, moved, ss);
-  detail::permute(density, order, moved, ss);
-  detail::permute(body, order, moved);
-  detail::permute(id, order, moved);
+  detail::permute(mass, order, moved, scalar_scratch);
+  detail::permute(density, order, moved, scalar_scratch);
+  detail::permute(body, order, moved, scalar_scratch);
+  detail::permute(id, order, moved, scalar_scratch);
 }
 
 template <int Dim>

@@ -61,9 +61,15 @@ Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
   if (max_sound_speed_ == 0.0)
     for (const auto& phase : scene_.phases)
       max_sound_speed_ = std::max(max_sound_speed_, phase.sound_speed);
-  for (std::size_t a = 0; a < scene_.fluid.size(); ++a)
-    if (!std::isfinite(scene_.fluid.alpha[a]))
-      scene_.fluid.alpha[a] = scene_.phase_of(scene_.fluid.phase[a]).alpha;
+  // alpha per particle only with the viscosity switch; without it each phase's alpha (alpha_of)
+  auto& alpha = scene_.fluid.alpha;
+  if (settings_.viscosity_switch) {
+    alpha.resize(scene_.fluid.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t a = 0; a < scene_.fluid.size(); ++a)
+      if (!std::isfinite(alpha[a])) alpha[a] = scene_.phase_of(scene_.fluid.phase[a]).alpha;
+  } else {
+    std::vector<double>().swap(alpha); // (`= {}` would keep the capacity)
+  }
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
     if (time_ < settings_.release_time) body.held = true; // settling: bodies held until release
@@ -172,7 +178,8 @@ void Solver<Dim>::drift_half(double dt) {
 template <int Dim>
 void Solver<Dim>::build_neighbours() {
   auto& f = scene_.fluid;
-  const std::size_t first_outside = fluid_grid_.sort(f.position, order_);
+  // the particles' cells meanwhile in the pressure, which compute_pressure overwrites
+  const std::size_t first_outside = fluid_grid_.sort(f.position, order_, f.pressure);
   if (first_outside < f.size()) fail_particle(first_outside, "left the domain");
   f.reorder_for_force_pass(order_);
   if (!scene_.bodies.empty() || step_count_ == 0 || solids_changed_) {
@@ -222,7 +229,7 @@ void Solver<Dim>::compute_pressure() {
     const double inverse_density = 1.0 / f.density_mid[a];
     if (!single_precision) {
       inverse_density_[a] = inverse_density;
-      nu_[a] = f.alpha[a] * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
+      nu_[a] = alpha_of(a) * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
       phase_index_[a] = static_cast<double>(f.phase[a]);
       continue;
     }
@@ -232,7 +239,7 @@ void Solver<Dim>::compute_pressure() {
     single.density[a] = static_cast<float>(f.density_mid[a]);
     single.inverse_density[a] = static_cast<float>(inverse_density);
     single.pressure[a] = static_cast<float>(f.pressure[a]);
-    single.nu[a] = static_cast<float>(f.alpha[a]) *
+    single.nu[a] = static_cast<float>(alpha_of(a)) *
                    static_cast<float>(nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])]);
     single.phase_index[a] = static_cast<float>(f.phase[a]);
   }
@@ -302,7 +309,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     const int phase_a = static_cast<int>(f.phase[a]);
     return FluidPairParticle<Dim>{f.position[a],    f.velocity_predicted[a],
                                   f.density_mid[a], 1.0 / f.density_mid[a],
-                                  f.pressure[a],    f.alpha[a] * nu_per_alpha[phase_a],
+                                  f.pressure[a],    alpha_of(a) * nu_per_alpha[phase_a],
                                   double(phase_a)};
   };
 
@@ -451,7 +458,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
             const Vec<Dim> x_a = f.position[a];
             const Vec<Dim> v_a = f.velocity_predicted[a];
             const double rho_a = f.density_mid[a];
-            const double wall_nu_a = f.alpha[a] * wall_nu_per_alpha[phase_a];
+            const double wall_nu_a = alpha_of(a) * wall_nu_per_alpha[phase_a];
             for (int range = 0; range < solid_range_count; ++range)
               for (std::uint32_t k = solid_ranges[static_cast<std::size_t>(range)].begin;
                    k < solid_ranges[static_cast<std::size_t>(range)].end; ++k) {
@@ -566,7 +573,7 @@ void Solver<Dim>::compute_solid_reactions() {
           const Vec<Dim> v_ak = f.velocity_predicted[a] - v_k;
           if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
             acceleration_a +=
-                boundary_viscous_force(boundary, kernel, f.alpha[a] * wall_nu_per_alpha[phase_a],
+                boundary_viscous_force(boundary, kernel, alpha_of(a) * wall_nu_per_alpha[phase_a],
                                        f.density_mid[a], s.density[k], s.mass[k], x_ak, v_ak, r);
           force -= mass[phase_a] * acceleration_a;
         }

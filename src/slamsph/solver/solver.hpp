@@ -153,6 +153,12 @@ private:
     return (scene_.fluid.velocity[a] + dt * scene_.fluid.acceleration[a]) * damping;
   }
   double switched_alpha(std::size_t a, double dt) const;
+  /// alpha_a: fluid particle a's own with the viscosity switch, else its phase's (fluid.alpha is
+  /// kept only with the switch: 8 B per particle less without it)
+  double alpha_of(std::size_t a) const {
+    return settings_.viscosity_switch ? scene_.fluid.alpha[a]
+                                      : scene_.phase_of(scene_.fluid.phase[a]).alpha;
+  }
   // nu_i / alpha_i = h c_i / 8 (paper eq. 7), for phase i
   double phase_nu_per_alpha(int phase) const {
     return settings_.smoothing_length * scene_.phases[phase].sound_speed / 8.0;
