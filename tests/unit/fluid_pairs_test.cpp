@@ -400,3 +400,75 @@ TEST(FluidPairs, SymmetricSumGivesEveryParticleItsTermByTermSum) {
   expect_symmetric_sums_match<double>(small, false, true);
   expect_symmetric_sums_match<float>(small, true, false);
 }
+
+namespace {
+
+// The sums of every particle of c, gathered and symmetric, with nu read per particle or, where
+// `per_phase` is set, selected from FluidPairConstants::own_nu and other_nu (fields.nu null).
+template <typename Real>
+std::vector<double> every_sum(const Cloud& c, bool per_phase) {
+  const std::size_t n = c.position.size();
+  const SingleCloud single(c);
+  FluidPairFields<2, Real> fields;
+  if constexpr (std::is_same_v<Real, float>)
+    fields = {c.position.data(),         single.velocity.data(),
+              single.density.data(),     single.inverse_density.data(),
+              single.pressure.data(),    single.nu.data(),
+              single.phase_index.data(), n};
+  else
+    fields = {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
+              c.pressure.data(), c.nu.data(),       c.phase_index.data(), n};
+  if (per_phase) fields.nu = nullptr;
+  // nu of a phase as the per-particle arrays hold it: in double alpha (h c / 8), in float
+  // float(alpha) float(h c / 8)
+  const auto phase_nu = [&](int phase) {
+    const double alpha = phase == 0 ? 0.5 : 0.3; // the cloud's alpha of each phase
+    return std::is_same_v<Real, float>
+               ? double(static_cast<float>(alpha) * static_cast<float>(nu_per_alpha(phase)))
+               : alpha * nu_per_alpha(phase);
+  };
+  std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
+  std::vector<Real> density_rate(n);
+  const FluidPairAccumulators<2, Real> accumulators{
+      {acceleration[0].data(), acceleration[1].data()}, density_rate.data(), 0, n};
+  const WendlandC2<2> kernel(h);
+  const std::vector<CandidateRange> everything{{0, static_cast<std::uint32_t>(n)}};
+  std::vector<double> sums;
+  for (std::size_t a = 0; a < n; ++a) {
+    const int phase_a = static_cast<int>(c.phase_index[a]);
+    const FluidPairParticle<2> particle{
+        c.position[a],        c.velocity[a], c.density[a],
+        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
+        c.phase_index[a]};
+    FluidPairConstants k = constants_for(phase_a, false);
+    k.own_nu = phase_nu(phase_a);
+    k.other_nu = phase_nu(1 - phase_a);
+    const FluidPairSums<2> gathered =
+        sum_fluid_pairs(fields, k, kernel, particle, everything.data(), 1);
+    sums.insert(sums.end(),
+                {gathered.acceleration[0], gathered.acceleration[1], gathered.density_rate});
+    const std::vector<CandidateRange> after_a{
+        {static_cast<std::uint32_t>(a + 1), static_cast<std::uint32_t>(n)}};
+    add_fluid_pairs_symmetric(fields, k, kernel, particle, a, after_a.data(), 1, accumulators);
+  }
+  for (std::size_t a = 0; a < n; ++a)
+    sums.insert(sums.end(),
+                {double(acceleration[0][a]), double(acceleration[1][a]), double(density_rate[a])});
+  return sums;
+}
+
+} // namespace
+
+TEST(FluidPairs, NuOfEachPhaseGivesTheBitsOfNuPerParticle) {
+  // Without the viscosity switch alpha, and so nu, is the phase's: the sum selects it instead of
+  // reading it per particle. The two phases' nu differ (alpha 0.5 and 0.3, c 14 and 140 m/s), so
+  // a select of the wrong phase changes the sums.
+  Cloud c = make_cloud(61, 31);
+  for (std::size_t i = 0; i < c.position.size(); ++i) {
+    const int phase = static_cast<int>(c.phase_index[i]);
+    c.alpha[i] = phase == 0 ? 0.5 : 0.3;
+    c.nu[i] = c.alpha[i] * nu_per_alpha(phase);
+  }
+  EXPECT_EQ(every_sum<double>(c, true), every_sum<double>(c, false));
+  EXPECT_EQ(every_sum<float>(c, true), every_sum<float>(c, false));
+}

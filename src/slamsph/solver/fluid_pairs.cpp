@@ -30,7 +30,7 @@ using ReactionsTo = std::integral_constant<Reactions, where>;
 // The pair sum of particle a. Gather form (Symmetric false): a's terms (paper eqs. 1, 3-8) over
 // every candidate, returned. Symmetric form (docs/method.md C26): every candidate has an index
 // above a, and b's terms, equal and opposite, are added to `accumulators` with a's.
-template <int Dim, typename Real, bool ApproachingOnly, bool Symmetric>
+template <int Dim, typename Real, bool ApproachingOnly, bool Symmetric, bool NuPerParticle>
 [[gnu::always_inline]] inline FluidPairSums<Dim>
 fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConstants& constants,
                   const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
@@ -60,6 +60,7 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   const Real unlike_interface_coefficient = Real(constants.unlike_interface_coefficient);
   const Real r_min = Real(constants.r_min);
   const Real eight_over_h = Real(constants.eight_over_smoothing_length);
+  const Real own_nu = Real(constants.own_nu), other_nu = Real(constants.other_nu);
   // the symmetric form: m_a, m_a / rho_a, and where b's terms go
   const Real mass_a = own_mass;
   const Real volume_a = own_mass * inverse_rho_a;
@@ -96,7 +97,12 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
     const Real inverse_rho_b = inverse_density[b];
     const bool like_phase = phase_index[b] == phase_a;
     const Real mass_b = like_phase ? own_mass : other_mass;
-    const Real nu_b = nu[b];
+    // (without the viscosity switch nu is the phase's: a select, as for the mass)
+    Real nu_b;
+    if constexpr (NuPerParticle)
+      nu_b = nu[b];
+    else
+      nu_b = like_phase ? own_nu : other_nu;
 
     density_rate_lanes[lane] +=
         continuity_term(rho_a, mass_b * inverse_rho_b, grad_factor * v_dot_x);
@@ -260,17 +266,33 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   return sums;
 }
 
-// The sum for one arithmetic type, with the viscosity switch of the case taken out of the loop.
+// The sum for one arithmetic type and form, with the case's switches (viscosity on approaching
+// pairs only; nu per particle or per phase) taken out of the loop.
+template <typename Real, bool Symmetric>
+[[gnu::always_inline]] inline FluidPairSums<2>
+fluid_pair_sum_switched(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
+                        const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
+                        const CandidateRange* ranges, int range_count, std::size_t a = 0,
+                        const FluidPairAccumulators<2, Real>* accumulators = nullptr) {
+  const auto sum = [&](auto approaching_only, auto nu_per_particle) {
+    return fluid_pair_sum_of<2, Real, decltype(approaching_only)::value, Symmetric,
+                             decltype(nu_per_particle)::value>(
+        fields, constants, kernel, particle, ranges, range_count, a, accumulators);
+  };
+  using Yes = std::true_type;
+  using No = std::false_type;
+  if (fields.nu != nullptr)
+    return constants.approaching_only ? sum(Yes{}, Yes{}) : sum(No{}, Yes{});
+  return constants.approaching_only ? sum(Yes{}, No{}) : sum(No{}, No{});
+}
+
 template <typename Real>
 [[gnu::always_inline]] inline FluidPairSums<2>
 sum_fluid_pairs_as(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
                    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
                    const CandidateRange* ranges, int range_count) {
-  return constants.approaching_only
-             ? fluid_pair_sum_of<2, Real, true, false>(fields, constants, kernel, particle, ranges,
-                                                       range_count)
-             : fluid_pair_sum_of<2, Real, false, false>(fields, constants, kernel, particle, ranges,
-                                                        range_count);
+  return fluid_pair_sum_switched<Real, false>(fields, constants, kernel, particle, ranges,
+                                              range_count);
 }
 
 template <typename Real>
@@ -280,12 +302,8 @@ add_fluid_pairs_symmetric_as(const FluidPairFields<2, Real>& fields,
                              const FluidPairParticle<2>& particle, std::size_t a,
                              const CandidateRange* ranges, int range_count,
                              const FluidPairAccumulators<2, Real>& accumulators) {
-  if (constants.approaching_only)
-    fluid_pair_sum_of<2, Real, true, true>(fields, constants, kernel, particle, ranges, range_count,
-                                           a, &accumulators);
-  else
-    fluid_pair_sum_of<2, Real, false, true>(fields, constants, kernel, particle, ranges,
-                                            range_count, a, &accumulators);
+  fluid_pair_sum_switched<Real, true>(fields, constants, kernel, particle, ranges, range_count, a,
+                                      &accumulators);
 }
 
 } // namespace

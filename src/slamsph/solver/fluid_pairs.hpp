@@ -35,7 +35,9 @@ struct FluidPairFields {
   const Real* density = nullptr;                     // rho^{n+1/2}
   const Real* inverse_density = nullptr;
   const Real* pressure = nullptr;
-  const Real* nu = nullptr;          // nu_b = alpha_b h c_b / 8, of the particle's own phase
+  // nu_b = alpha_b h c_b / 8 per particle (with the viscosity switch); null where nu is
+  // constant per phase: then FluidPairConstants::own_nu and other_nu
+  const Real* nu = nullptr;
   const Real* phase_index = nullptr; // the phase as a Real: one lane width in the loop
   std::size_t count = 0;
 };
@@ -48,6 +50,9 @@ struct FluidPairConstants {
   double eight_over_smoothing_length = 0.0;
   bool approaching_only = false;    // viscosity only for v_ab . x_ab < 0
   double background_pressure = 0.0; // P_bg, added to both pressures of a pair (method.md C22)
+  // nu_b of a b of a's phase and of the other phase, where FluidPairFields::nu is null: exactly
+  // the value that a per-particle array in the pair arithmetic's type would hold
+  double own_nu = 0.0, other_nu = 0.0;
 };
 
 /// The particle a whose sums are taken.

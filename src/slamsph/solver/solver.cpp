@@ -207,19 +207,22 @@ void Solver<Dim>::compute_pressure() {
   // What the pair sum reads besides the state, in the precision it computes in (only one of
   // the two sets of arrays is kept)
   const bool single_precision = settings_.single_precision_pairs;
+  // nu per particle only with the viscosity switch, else the phase's (pair_constants_nu)
+  const bool nu_per_particle = settings_.viscosity_switch;
   auto& single = single_;
   if (single_precision) {
     single.velocity.resize(n);
-    for (auto* field : {&single.density, &single.inverse_density, &single.pressure, &single.nu,
-                        &single.phase_index})
+    for (auto* field :
+         {&single.density, &single.inverse_density, &single.pressure, &single.phase_index})
       field->resize(n);
+    if (nu_per_particle) single.nu.resize(n);
   } else {
     inverse_density_.resize(n);
-    nu_.resize(n);
+    if (nu_per_particle) nu_.resize(n);
     phase_index_.resize(n);
   }
   // nu_b of every particle once per step, not in each of its pairs; in float as the float pair
-  // sum formed it, float(alpha) float(h c / 8) in float
+  // sum formed it, float(alpha) float(h c / 8) in float (as pair_nu does)
   std::array<double, phase_count> nu_per_alpha_of{};
   for (int p = 0; p < phase_count; ++p)
     nu_per_alpha_of[static_cast<std::size_t>(p)] = phase_nu_per_alpha(p);
@@ -229,7 +232,8 @@ void Solver<Dim>::compute_pressure() {
     const double inverse_density = 1.0 / f.density_mid[a];
     if (!single_precision) {
       inverse_density_[a] = inverse_density;
-      nu_[a] = alpha_of(a) * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
+      if (nu_per_particle)
+        nu_[a] = alpha_of(a) * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
       phase_index_[a] = static_cast<double>(f.phase[a]);
       continue;
     }
@@ -239,8 +243,9 @@ void Solver<Dim>::compute_pressure() {
     single.density[a] = static_cast<float>(f.density_mid[a]);
     single.inverse_density[a] = static_cast<float>(inverse_density);
     single.pressure[a] = static_cast<float>(f.pressure[a]);
-    single.nu[a] = static_cast<float>(alpha_of(a)) *
-                   static_cast<float>(nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])]);
+    if (nu_per_particle)
+      single.nu[a] = static_cast<float>(alpha_of(a)) *
+                     static_cast<float>(nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])]);
     single.phase_index[a] = static_cast<float>(f.phase[a]);
   }
 }
@@ -276,14 +281,25 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     k.eight_over_smoothing_length = eight_over_h;
     k.approaching_only = ApproachingOnly;
     k.background_pressure = scene_.phases[p].background_pressure;
+    // nu_b of either phase without the viscosity switch: what compute_pressure would have put
+    // in the per-particle array of the pair sum's type
+    const auto pair_nu = [&](int phase) {
+      const double alpha = scene_.phases[phase].alpha;
+      return settings_.single_precision_pairs
+                 ? double(static_cast<float>(alpha) * static_cast<float>(nu_per_alpha[phase]))
+                 : alpha * nu_per_alpha[phase];
+    };
+    k.own_nu = pair_nu(p);
+    k.other_nu = pair_nu(1 - p);
   }
+  const bool nu_per_particle = settings_.viscosity_switch;
   FluidPairFields<Dim> fields;
   fields.position = f.position.data();
   fields.velocity = f.velocity_predicted.data();
   fields.density = f.density_mid.data();
   fields.inverse_density = inverse_density_.data();
   fields.pressure = f.pressure.data();
-  fields.nu = nu_.data();
+  fields.nu = nu_per_particle ? nu_.data() : nullptr;
   fields.phase_index = phase_index_.data();
   fields.count = n;
   FluidPairFields<Dim, float> single_fields;
@@ -294,7 +310,7 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
     single_fields.density = single_.density.data();
     single_fields.inverse_density = single_.inverse_density.data();
     single_fields.pressure = single_.pressure.data();
-    single_fields.nu = single_.nu.data();
+    single_fields.nu = nu_per_particle ? single_.nu.data() : nullptr;
     single_fields.phase_index = single_.phase_index.data();
     single_fields.count = n;
   }

@@ -190,7 +190,7 @@ private:
   std::vector<double> solid_scalar_scratch_;
   // Set with the pressure for the pair sum in double (physics.pair_precision = "double"):
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle
-  std::vector<double> nu_;              // nu = alpha h c / 8 of the particle's phase
+  std::vector<double> nu_; // nu = alpha h c / 8 of the particle (only with the viscosity switch)
   std::vector<double> phase_index_; // the phase as a double, so the SIMD loop has one lane width
   // What the single-precision pair sum reads, rounded to float with the pressure each step
   // (filled only with physics.pair_precision = "float")
