@@ -150,10 +150,17 @@ TEST(CellGrid, SortIsTheStableSortByCellOnAnyNumberOfThreads) {
     ASSERT_EQ(grid.sort(scattered, order_after_release), scattered.size()) << threads;
     EXPECT_EQ(order_after_release, expected) << threads << " threads, after the release";
     // the particles' cells kept in a buffer the caller lends (the solver's dead pressure field,
-    // as doubles): the same order
+    // as doubles), and the other working arrays in a scratch that another grid's sort of other
+    // particles has just used: the same order
     std::vector<double> lent_cells;
+    CellSortScratch shared_scratch;
+    CellGrid<2> other_grid({{0.0, 0.0}}, {{0.3, 0.2}}, support);
+    std::vector<std::uint32_t> other_order;
+    const std::vector<Vec<2>> others(scattered.rbegin(), scattered.rbegin() + 700);
+    ASSERT_EQ(other_grid.sort(others, other_order, lent_cells, shared_scratch), others.size());
     std::vector<std::uint32_t> order_with_lent_cells;
-    ASSERT_EQ(grid.sort(scattered, order_with_lent_cells, lent_cells), scattered.size());
+    ASSERT_EQ(grid.sort(scattered, order_with_lent_cells, lent_cells, shared_scratch),
+              scattered.size());
     EXPECT_EQ(order_with_lent_cells, expected) << threads << " threads, the cells lent";
     EXPECT_EQ(lent_cells.size(), scattered.size());
   }

@@ -13,6 +13,14 @@
 
 namespace slamsph {
 
+/// The working arrays of CellGrid::sort besides the particles' cells: each thread's counts and
+/// then cursors per cell, and each thread's particles in its range of cells. Grids of the same
+/// cells may share one (the solver's fluid and solid grids), since a sort leaves nothing in it.
+struct CellSortScratch {
+  std::vector<std::uint32_t> block_cursor; // [block][cell]
+  std::vector<std::uint32_t> block_total;
+};
+
 template <int Dim>
 class CellGrid {
 public:
@@ -84,15 +92,18 @@ public:
   /// does not depend on the thread count.
   [[nodiscard]] std::size_t sort(const std::vector<Vec<Dim>>& positions,
                                  std::vector<std::uint32_t>& order) {
-    return sort(positions, order, cell_of_particle_);
+    return sort(positions, order, cell_of_particle_, sort_scratch_);
   }
-  /// The same, with each particle's cell kept meanwhile in `cells` (resized to n): a buffer the
-  /// caller lends, such as a field of doubles that is dead until the force pass (a cell number
-  /// below 2^32 is exact in a double), so that the grid keeps no array of its own per particle.
+  /// The same, with each particle's cell kept meanwhile in `cells` (resized to n) and the other
+  /// working arrays in `scratch`, which the caller lends: `cells` may be a field of doubles that
+  /// is dead until the force pass (a cell number below 2^32 is exact in a double), so that the
+  /// grid keeps no array of its own per particle or per cell and thread.
   template <class CellNumber>
   [[nodiscard]] std::size_t sort(const std::vector<Vec<Dim>>& positions,
-                                 std::vector<std::uint32_t>& order,
-                                 std::vector<CellNumber>& cells) {
+                                 std::vector<std::uint32_t>& order, std::vector<CellNumber>& cells,
+                                 CellSortScratch& scratch) {
+    std::vector<std::uint32_t>& block_cursor = scratch.block_cursor;
+    std::vector<std::uint32_t>& block_total = scratch.block_total;
     const std::size_t n = positions.size();
     cells.resize(n);
     order.resize(n);
@@ -104,10 +115,10 @@ public:
       const std::size_t begin = n * block / blocks, end = n * (block + 1) / blocks;
 #pragma omp single
       {
-        block_cursor_.resize(blocks * cell_count_total_); // [block][cell]: counts, then cursors
-        block_total_.resize(blocks);
+        block_cursor.resize(blocks * cell_count_total_); // [block][cell]: counts, then cursors
+        block_total.resize(blocks);
       } // implicit barrier
-      std::uint32_t* cursor = block_cursor_.data() + block * cell_count_total_;
+      std::uint32_t* cursor = block_cursor.data() + block * cell_count_total_;
       std::fill(cursor, cursor + cell_count_total_, 0u);
       for (std::size_t i = begin; i < end; ++i) {
         std::array<int, Dim> coordinates{}; // the first cell for a particle outside
@@ -126,16 +137,16 @@ public:
       std::uint32_t range_total = 0;
       for (std::size_t c = cells_begin; c < cells_end; ++c)
         for (std::size_t b = 0; b < blocks; ++b)
-          range_total += block_cursor_[b * cell_count_total_ + c];
-      block_total_[block] = range_total;
+          range_total += block_cursor[b * cell_count_total_ + c];
+      block_total[block] = range_total;
 #pragma omp barrier
       std::uint32_t total = 0;
       for (std::size_t b = 0; b < block; ++b)
-        total += block_total_[b];
+        total += block_total[b];
       for (std::size_t c = cells_begin; c < cells_end; ++c) {
         cell_start_[c] = total;
         for (std::size_t b = 0; b < blocks; ++b) {
-          std::uint32_t& count = block_cursor_[b * cell_count_total_ + c];
+          std::uint32_t& count = block_cursor[b * cell_count_total_ + c];
           const std::uint32_t block_count = count;
           count = total;
           total += block_count;
@@ -153,8 +164,8 @@ public:
   /// is sorted again only rarely; the next sort() makes them anew.
   void release_sort_scratch() { // (the swaps free the memory; `= {}` would keep the capacity)
     std::vector<std::uint32_t>().swap(cell_of_particle_);
-    std::vector<std::uint32_t>().swap(block_cursor_);
-    std::vector<std::uint32_t>().swap(block_total_);
+    std::vector<std::uint32_t>().swap(sort_scratch_.block_cursor);
+    std::vector<std::uint32_t>().swap(sort_scratch_.block_total);
   }
 
   /// Rows of cells in the stencil: each is one contiguous range of particles.
@@ -260,9 +271,9 @@ private:
   std::array<int, Dim> counts_{};
   std::size_t cell_count_total_ = 0;
   std::vector<std::uint32_t> cell_start_;
-  std::vector<std::uint32_t> cell_of_particle_; // the particles' cells, unless the caller lends
-  std::vector<std::uint32_t> block_cursor_;     // the sort's per-block counts and cursors
-  std::vector<std::uint32_t> block_total_;      // the sort's particles per thread's range of cells
+  // the sort's working arrays, where the caller lends none
+  std::vector<std::uint32_t> cell_of_particle_;
+  CellSortScratch sort_scratch_;
 };
 
 } // namespace slamsph

@@ -179,13 +179,15 @@ template <int Dim>
 void Solver<Dim>::build_neighbours() {
   auto& f = scene_.fluid;
   // the particles' cells meanwhile in the pressure, which compute_pressure overwrites
-  const std::size_t first_outside = fluid_grid_.sort(f.position, order_, f.pressure);
+  const std::size_t first_outside = fluid_grid_.sort(f.position, order_, f.pressure, sort_scratch_);
   if (first_outside < f.size()) fail_particle(first_outside, "left the domain");
   f.reorder_for_force_pass(order_);
   if (!scene_.bodies.empty() || step_count_ == 0 || solids_changed_) {
     solids_changed_ = false;
     auto& s = scene_.solids;
-    const std::size_t k = solid_grid_.sort(s.position, order_);
+    // the solids' cells meanwhile in their scalar scratch, which the reorder then takes
+    const std::size_t k =
+        solid_grid_.sort(s.position, order_, solid_scalar_scratch_, sort_scratch_);
     if (k < s.size())
       throw SimulationError(fmt::format("t = {:.6g} s, step {}: solid particle {} (body {}) left "
                                         "the domain at ({:.6g}, {:.6g})",
@@ -193,10 +195,8 @@ void Solver<Dim>::build_neighbours() {
                                         s.position[k][1]));
     s.reorder_for_force_pass(order_, solid_scalar_scratch_);
     // with no body the solids are sorted again only when they change: their scratch is not kept
-    if (scene_.bodies.empty()) {
+    if (scene_.bodies.empty())
       std::vector<double>().swap(solid_scalar_scratch_); // (`= {}` keeps the capacity)
-      solid_grid_.release_sort_scratch();
-    }
   }
 }
 

@@ -185,8 +185,10 @@ private:
   CellGrid<Dim> fluid_grid_;
   CellGrid<Dim> solid_grid_;
   std::vector<std::uint32_t> order_;
-  // The solids' scalar fields' reorder scratch (the fluid's fields and the solids' vectors are
-  // reordered through fields that the force pass overwrites: reorder_for_force_pass)
+  CellSortScratch sort_scratch_; // both grids' (the same cells), one sort at a time
+  // The solids' sort's cells, then their scalar fields' reorder scratch (the fluid's fields and
+  // the solids' vectors are reordered through fields that the force pass overwrites:
+  // reorder_for_force_pass)
   std::vector<double> solid_scalar_scratch_;
   // Set with the pressure for the pair sum in double (physics.pair_precision = "double"):
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle
