@@ -274,16 +274,20 @@ fluid_pair_sum_switched(const FluidPairFields<2, Real>& fields, const FluidPairC
                         const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
                         const CandidateRange* ranges, int range_count, std::size_t a = 0,
                         const FluidPairAccumulators<2, Real>* accumulators = nullptr) {
-  const auto sum = [&](auto approaching_only, auto nu_per_particle) {
-    return fluid_pair_sum_of<2, Real, decltype(approaching_only)::value, Symmetric,
-                             decltype(nu_per_particle)::value>(
-        fields, constants, kernel, particle, ranges, range_count, a, accumulators);
-  };
-  using Yes = std::true_type;
-  using No = std::false_type;
-  if (fields.nu != nullptr)
-    return constants.approaching_only ? sum(Yes{}, Yes{}) : sum(No{}, Yes{});
-  return constants.approaching_only ? sum(Yes{}, No{}) : sum(No{}, No{});
+  // (direct calls, no lambda: a lambda would be a function of its own, compiled for the baseline
+  // instruction set rather than for each of the target clones that call it: 2.7x slower)
+  if (fields.nu != nullptr) {
+    if (constants.approaching_only)
+      return fluid_pair_sum_of<2, Real, true, Symmetric, true>(
+          fields, constants, kernel, particle, ranges, range_count, a, accumulators);
+    return fluid_pair_sum_of<2, Real, false, Symmetric, true>(fields, constants, kernel, particle,
+                                                              ranges, range_count, a, accumulators);
+  }
+  if (constants.approaching_only)
+    return fluid_pair_sum_of<2, Real, true, Symmetric, false>(fields, constants, kernel, particle,
+                                                              ranges, range_count, a, accumulators);
+  return fluid_pair_sum_of<2, Real, false, Symmetric, false>(fields, constants, kernel, particle,
+                                                             ranges, range_count, a, accumulators);
 }
 
 template <typename Real>
