@@ -47,8 +47,10 @@ private:
 };
 
 constexpr double touchdown_stop_fraction = 0.9; // time.stop_after_touchdown: 10 % below the peak
-// the fields, the pair sum's 1/rho, nu and phase, the sort's order and cells (docs/method.md §1.11)
-constexpr double fluid_bytes_per_particle = 143.0;
+// the fields, the pair sum's 1/rho and phase, the sort's order (docs/method.md §1.11); alpha and
+// nu per particle only with the viscosity switch
+constexpr double fluid_bytes_per_particle = 121.0;
+constexpr double switched_alpha_bytes_per_particle = 16.0;
 constexpr double solid_bytes_per_particle = 100.0;
 
 struct CaseFigures {
@@ -68,9 +70,11 @@ CaseFigures case_figures(const Case& c, const Scene<2>& scene) {
   if (figures.air > 0) max_sound_speed = std::max(max_sound_speed, c.air_sound_speed());
   figures.dt = c.cfl * c.smoothing_length() / max_sound_speed;
   figures.steps = std::ceil((c.settle_time + c.end_time) / figures.dt);
-  figures.memory_bytes =
-      fluid_bytes_per_particle * static_cast<double>(figures.water + figures.air) +
-      solid_bytes_per_particle * static_cast<double>(scene.solids.size());
+  const double per_fluid_particle =
+      fluid_bytes_per_particle +
+      (c.viscosity_switch == "none" ? 0.0 : switched_alpha_bytes_per_particle);
+  figures.memory_bytes = per_fluid_particle * static_cast<double>(figures.water + figures.air) +
+                         solid_bytes_per_particle * static_cast<double>(scene.solids.size());
   return figures;
 }
 
