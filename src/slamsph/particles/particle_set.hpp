@@ -34,12 +34,6 @@ struct FluidParticles {
 
   std::size_t size() const { return position.size(); }
 
-  /// Room for n particles in every field, so that add() does not reallocate up to n.
-  void reserve(std::size_t n) {
-    position.reserve(n), velocity.reserve(n), velocity_predicted.reserve(n);
-    acceleration.reserve(n), density.reserve(n), density_mid.reserve(n);
-    density_rate.reserve(n), pressure.reserve(n), alpha.reserve(n), phase.reserve(n), id.reserve(n);
-  }
   void add(const Vec<Dim>& x, Phase p, double rho) {
     position.push_back(x);
     velocity.push_back({});
@@ -83,11 +77,6 @@ struct SolidParticles {
 
   std::size_t size() const { return position.size(); }
 
-  /// Room for n particles in every field, so that add() does not reallocate up to n.
-  void reserve(std::size_t n) {
-    position.reserve(n), velocity.reserve(n), body_offset.reserve(n), force.reserve(n);
-    mass.reserve(n), density.reserve(n), body.reserve(n), id.reserve(n);
-  }
   void add(const Vec<Dim>& x, double m, double rho, std::int32_t body_index,
            const Vec<Dim>& offset) {
     position.push_back(x);

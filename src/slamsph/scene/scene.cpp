@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__GLIBC__)
+#include <malloc.h> // malloc_trim
+#endif
 
 namespace slamsph {
 
@@ -161,32 +164,6 @@ void build_gate(const Case& c, Scene<2>& scene, double water_face_x) {
   scene.tank.gate_outer_x = water_face_x + offset + (c.tank_layers - 1) * spacing;
 }
 
-/// Upper bounds of the particle counts that build_scene adds, reserved before it adds any: the
-/// vectors then never grow, so that no freed growth buffer is left in the heap between the
-/// fields (3 MB, 13 B per particle, in the 195 k dam break of bench_dambreak). Reserving more
-/// than is used costs address space only, and shrink_to_fit hands it back at the end.
-std::size_t solid_count_bound(const Case& c) {
-  const double spacing = c.boundary_spacing();
-  const auto points_along = [&](double length) {
-    return static_cast<std::size_t>(length / spacing) + 2;
-  };
-  const auto layers = static_cast<std::size_t>(c.tank_layers);
-  const double offset = c.wall_layer_offset * c.dp;
-  const std::size_t across = points_along(c.tank_width + 2.0 * offset);
-  const std::size_t up = points_along(c.tank_height() + 2.0 * offset);
-  std::size_t bound = layers * 2 * (across + up) + 4 * layers * layers; // walls, corner blocks
-  if (c.water_gate) bound += layers * up;
-  if (c.plate_enabled) // (an odd column count may take one column more)
-    bound += (points_along(c.plate_width) + 1) * points_along(c.plate_thickness);
-  return bound;
-}
-std::size_t fluid_count_bound(const Case& c, int water_columns, int water_rows, int tank_columns) {
-  const std::size_t air_rows =
-      c.air_enabled ? static_cast<std::size_t>(c.tank_height() / c.dp) + 2 : 0;
-  return static_cast<std::size_t>(water_columns) * static_cast<std::size_t>(water_rows) +
-         static_cast<std::size_t>(tank_columns) * air_rows;
-}
-
 /// Distance from x to the nearest solid surface line (tank inner layer, gate or plate rectangle).
 double distance_to_solids(const Scene<2>& scene, const Vec2& x) {
   double distance = 1e300;
@@ -249,7 +226,6 @@ Scene<2> build_scene(const Case& c) {
   const double water_surface = water_row.surface;
   // Still water is the level the particles fill, so that drop height and gaps refer to it.
   scene.still_water_level = water_surface;
-  scene.solids.reserve(solid_count_bound(c));
   build_tank(c, scene);
   if (c.plate_enabled) build_plate(c, scene);
 
@@ -262,7 +238,6 @@ Scene<2> build_scene(const Case& c) {
   const double x0 = -0.5 * tank_columns * dp;
   const double clearance = c.air_clearance * dp - 1e-9;
   if (c.water_gate) build_gate(c, scene, x0 + water_columns * dp);
-  scene.fluid.reserve(fluid_count_bound(c, water_columns, water_rows, tank_columns));
 
   auto add_air = [&](const Vec2& x) {
     if (c.air_enabled && distance_to_solids(scene, x) >= clearance)
@@ -285,6 +260,13 @@ Scene<2> build_scene(const Case& c) {
   }
   scene.fluid.shrink_to_fit();
   scene.solids.shrink_to_fit();
+#if defined(__GLIBC__)
+  // The vectors grew particle by particle, and their old buffers are free blocks between the
+  // fields in the heap, still resident (3 MB at 195 k): hand their pages back. (Reserving the
+  // vectors beforehand avoids the blocks too, but glibc then maps each field on its own, and
+  // the full P45 ran 3-10 % slower so: docs/performance.md.)
+  malloc_trim(0);
+#endif
   return scene;
 }
 

@@ -207,7 +207,7 @@ void Solver<Dim>::compute_pressure() {
   // What the pair sum reads besides the state, in the precision it computes in (only one of
   // the two sets of arrays is kept)
   const bool single_precision = settings_.single_precision_pairs;
-  // nu per particle only with the viscosity switch, else the phase's (pair_constants_nu)
+  // nu per particle only with the viscosity switch, else the phase's (FluidPairConstants::own_nu)
   const bool nu_per_particle = settings_.viscosity_switch;
   auto& single = single_;
   if (single_precision) {
