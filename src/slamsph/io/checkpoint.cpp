@@ -103,6 +103,9 @@ public:
 private:
   void take(void* out, std::size_t size) {
     if (size > end_ - position_) throw CheckpointError("checkpoint is truncated");
+    if (size == 0)
+      return; // (an empty field, such as alpha without the viscosity switch: out may
+              // be null, which memcpy may not be given even for 0 bytes)
     std::memcpy(out, bytes_.data() + position_, size);
     position_ += size;
   }
