@@ -319,6 +319,21 @@ Cloud rounded_to_float(const Cloud& c) {
   return rounded;
 }
 
+// The fields the pair sum reads of cloud c: the cloud's own in double, `single` (c rounded) in
+// float.
+template <typename Real>
+FluidPairFields<2, Real> pair_fields_of(const Cloud& c, const SingleCloud& single) {
+  const std::size_t n = c.position.size();
+  if constexpr (std::is_same_v<Real, float>)
+    return {c.position.data(),         single.velocity.data(),
+            single.density.data(),     single.inverse_density.data(),
+            single.pressure.data(),    single.nu.data(),
+            single.phase_index.data(), n};
+  else
+    return {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
+            c.pressure.data(), c.nu.data(),       c.phase_index.data(), n};
+}
+
 // The symmetric form (docs/method.md C26) over a whole cloud: each a takes the candidates after
 // it, split into two ranges, and the totals of every particle are compared with its own gathered
 // term-by-term sum over the whole cloud. write_everywhere false makes every partial group add b's
@@ -332,15 +347,7 @@ void expect_symmetric_sums_match(const Cloud& cloud, bool approaching_only, bool
   const Cloud c = std::is_same_v<Real, float> ? rounded_to_float(cloud) : cloud;
   const std::size_t n = c.position.size();
   const SingleCloud single(c);
-  FluidPairFields<2, Real> fields;
-  if constexpr (std::is_same_v<Real, float>)
-    fields = {c.position.data(),         single.velocity.data(),
-              single.density.data(),     single.inverse_density.data(),
-              single.pressure.data(),    single.nu.data(),
-              single.phase_index.data(), n};
-  else
-    fields = {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
-              c.pressure.data(), c.nu.data(),       c.phase_index.data(), n};
+  FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
   std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
   std::vector<Real> density_rate(n);
   FluidPairAccumulators<2, Real> accumulators{{acceleration[0].data(), acceleration[1].data()},
@@ -409,15 +416,7 @@ template <typename Real>
 std::vector<double> every_sum(const Cloud& c, bool per_phase) {
   const std::size_t n = c.position.size();
   const SingleCloud single(c);
-  FluidPairFields<2, Real> fields;
-  if constexpr (std::is_same_v<Real, float>)
-    fields = {c.position.data(),         single.velocity.data(),
-              single.density.data(),     single.inverse_density.data(),
-              single.pressure.data(),    single.nu.data(),
-              single.phase_index.data(), n};
-  else
-    fields = {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
-              c.pressure.data(), c.nu.data(),       c.phase_index.data(), n};
+  FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
   if (per_phase) fields.nu = nullptr;
   // nu of a phase as the per-particle arrays hold it: in double alpha (h c / 8), in float
   // float(alpha) float(h c / 8)
