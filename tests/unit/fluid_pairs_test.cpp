@@ -52,6 +52,14 @@ Cloud make_cloud(std::size_t n, unsigned seed) {
   return c;
 }
 
+// Particle a of cloud c as the pair sum takes it (nu_a = alpha_a h c_a / 8).
+FluidPairParticle<2> pair_particle_of(const Cloud& c, std::size_t a) {
+  const int phase_a = static_cast<int>(c.phase_index[a]);
+  return {c.position[a],        c.velocity[a], c.density[a],
+          c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
+          c.phase_index[a]};
+}
+
 FluidPairConstants constants_for(int phase, bool approaching_only,
                                  double background_pressure = 0.0) {
   FluidPairConstants k;
@@ -179,10 +187,7 @@ void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges
   const WendlandC2<2> kernel(h);
   for (std::size_t a = 0; a < c.position.size(); ++a) {
     const int phase_a = static_cast<int>(c.phase_index[a]);
-    const FluidPairParticle<2> particle{
-        c.position[a],        c.velocity[a], c.density[a],
-        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
-        c.phase_index[a]};
+    const FluidPairParticle<2> particle = pair_particle_of(c, a);
     const FluidPairConstants k = constants_for(phase_a, approaching_only, background_pressure);
     const int count = static_cast<int>(ranges.size());
     const FluidPairSums<2> sums =
@@ -260,10 +265,7 @@ TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {
   const std::vector<CandidateRange> near_only{{0, 24}}, with_far{{0, 48}};
   for (std::size_t a = 0; a < 24; ++a) {
     const int phase_a = static_cast<int>(c.phase_index[a]);
-    const FluidPairParticle<2> particle{
-        c.position[a],        c.velocity[a], c.density[a],
-        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
-        c.phase_index[a]};
+    const FluidPairParticle<2> particle = pair_particle_of(c, a);
     const FluidPairConstants k = constants_for(phase_a, false);
     const FluidPairSums<2> near_sums =
         sum_fluid_pairs(fields, k, kernel, particle, near_only.data(), 1);
@@ -357,10 +359,7 @@ void expect_symmetric_sums_match(const Cloud& cloud, bool approaching_only, bool
   const WendlandC2<2> kernel(h);
   for (std::size_t a = 0; a < n; ++a) {
     const int phase_a = static_cast<int>(c.phase_index[a]);
-    const FluidPairParticle<2> particle{
-        c.position[a],        c.velocity[a], c.density[a],
-        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
-        c.phase_index[a]};
+    const FluidPairParticle<2> particle = pair_particle_of(c, a);
     const auto split = static_cast<std::uint32_t>((a + 1 + n) / 2 + a % 3);
     const std::uint32_t middle = std::min<std::uint32_t>(split, static_cast<std::uint32_t>(n));
     const std::vector<CandidateRange> ranges{{static_cast<std::uint32_t>(a + 1), middle},
@@ -435,10 +434,7 @@ std::vector<double> every_sum(const Cloud& c, bool per_phase) {
   std::vector<double> sums;
   for (std::size_t a = 0; a < n; ++a) {
     const int phase_a = static_cast<int>(c.phase_index[a]);
-    const FluidPairParticle<2> particle{
-        c.position[a],        c.velocity[a], c.density[a],
-        c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
-        c.phase_index[a]};
+    const FluidPairParticle<2> particle = pair_particle_of(c, a);
     FluidPairConstants k = constants_for(phase_a, false);
     k.own_nu = phase_nu(phase_a);
     k.other_nu = phase_nu(1 - phase_a);
