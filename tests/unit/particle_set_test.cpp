@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 using namespace slamsph;
@@ -81,11 +82,12 @@ void expect_solid_fields_permuted(std::size_t n, const std::vector<std::uint32_t
   SolidParticles<2> solids;
   for (std::size_t i = 0; i < n; ++i) {
     const double value = static_cast<double>(i);
-    solids.add({{value, -value}}, 1.0 + value, 1000.0 + value, static_cast<std::int32_t>(i % 4) - 1,
-               {{2 * value, 3 * value}});
-    solids.velocity[i] = {{4 * value, 5 * value}};
+    const auto body = static_cast<std::int32_t>(i % 4) - 1; // the tank, then bodies 0 to 2
+    solids.add({{value, -value}}, 1.5 + body, 1000.0 + body, body, {{2 * value, 3 * value}});
     solids.force[i] = {{6 * value, 7 * value}};
   }
+  for (std::int32_t body = 0; body < 3; ++body)
+    solids.set_body_velocity(body, {{4.0 * body, -5.0 * body}});
   const SolidParticles<2> before = solids;
   std::vector<double> scalar_scratch;
   solids.reorder_for_force_pass(order, scalar_scratch);
@@ -94,11 +96,11 @@ void expect_solid_fields_permuted(std::size_t n, const std::vector<std::uint32_t
     const std::size_t old = order[i];
     for (int d = 0; d < 2; ++d) {
       EXPECT_EQ(solids.position[i][d], before.position[old][d]) << i;
-      EXPECT_EQ(solids.velocity[i][d], before.velocity[old][d]) << i;
+      EXPECT_EQ(solids.velocity(i)[d], before.velocity(old)[d]) << i;
       EXPECT_EQ(solids.body_offset[i][d], before.body_offset[old][d]) << i;
     }
-    EXPECT_EQ(solids.mass[i], before.mass[old]) << i;
-    EXPECT_EQ(solids.density[i], before.density[old]) << i;
+    EXPECT_EQ(solids.mass(i), before.mass(old)) << i;
+    EXPECT_EQ(solids.density(i), before.density(old)) << i;
     EXPECT_EQ(solids.body[i], before.body[old]) << i;
     EXPECT_EQ(solids.id[i], before.id[old]) << i;
   }
@@ -134,4 +136,22 @@ TEST(ParticleReorder, TheMovedBlocksArePermutedInPlace) {
   std::vector<std::uint32_t> identity(locally_moved_size);
   std::iota(identity.begin(), identity.end(), 0u);
   expect_fluid_fields_permuted(locally_moved_size, identity);
+}
+
+// The solids keep one mass, one density and one velocity per body (the bodies translate only):
+// a particle that would give its body a second mass or density is refused, not averaged away.
+TEST(SolidParticles, OneBodyHasOneMassAndOneDensity) {
+  SolidParticles<2> solids;
+  solids.add({{0.0, 0.0}}, 0.4, 1000.0, tank_body, {});
+  solids.add({{0.1, 0.0}}, 0.4, 1000.0, tank_body, {});
+  solids.add({{0.0, 1.0}}, 2.5, 800.0, 0, {{0.0, 0.5}});
+  EXPECT_THROW(solids.add({{0.2, 0.0}}, 0.5, 1000.0, tank_body, {}), std::invalid_argument);
+  EXPECT_THROW(solids.add({{0.1, 1.0}}, 2.5, 801.0, 0, {}), std::invalid_argument);
+  EXPECT_THROW(solids.add({{0.1, 1.0}}, 2.5, 800.0, -3, {}), std::invalid_argument);
+  ASSERT_EQ(solids.size(), 3u);
+  EXPECT_EQ(solids.mass(1), 0.4);
+  EXPECT_EQ(solids.density(2), 800.0);
+  solids.set_body_velocity(0, {{0.0, -0.7}});
+  EXPECT_EQ(solids.velocity(2)[1], -0.7);
+  EXPECT_EQ(solids.velocity(0)[1], 0.0); // the tank stays at rest
 }

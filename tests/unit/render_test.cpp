@@ -64,8 +64,8 @@ Scene<2> small_scene() {
   for (int i = 0; i < 20; ++i) {
     scene.solids.add({{(i + 0.5) * spacing, -0.5 * spacing}}, 0.4, 1000.0, tank_body, {});
     scene.solids.add({{(i + 0.5) * spacing, 0.33}}, 0.4, 1000.0, 0, {});
-    scene.solids.velocity.back() = {{0.0, -0.7}};
   }
+  scene.solids.set_body_velocity(0, {{0.0, -0.7}});
   return scene;
 }
 
@@ -217,7 +217,7 @@ TEST(RenderVtp, RoundTripsAWrittenSceneExactly) {
   }
   for (std::size_t k = 0; k < scene.solids.size(); ++k) {
     EXPECT_EQ(frame.position[fluid + k], scene.solids.position[k]);
-    EXPECT_EQ(frame.velocity[fluid + k], scene.solids.velocity[k]);
+    EXPECT_EQ(frame.velocity[fluid + k], scene.solids.velocity(k));
     EXPECT_EQ(frame.pressure[fluid + k], 0.0);
     EXPECT_EQ(frame.kind[fluid + k], scene.solids.body[k] < 0 ? kind_tank : 3);
   }

@@ -43,11 +43,9 @@ template <int Dim>
 void place_particles(SolidParticles<Dim>& solids, int body_index, const RigidBody<Dim>& body,
                      const Vec<Dim>& velocity) {
   const std::size_t n = solids.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    if (solids.body[k] != body_index) continue;
-    solids.position[k] = body.position + solids.body_offset[k];
-    solids.velocity[k] = velocity;
-  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (solids.body[k] == body_index) solids.position[k] = body.position + solids.body_offset[k];
+  solids.set_body_velocity(body_index, velocity);
 }
 
 } // namespace slamsph

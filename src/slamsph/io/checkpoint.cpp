@@ -122,8 +122,8 @@ void fluid_fields(Io& io, Particles& f) {
 
 template <class Io, class Particles>
 void solid_fields(Io& io, Particles& s) {
-  io(s.position), io(s.velocity), io(s.body_offset), io(s.force), io(s.mass), io(s.density),
-      io(s.body), io(s.id);
+  io(s.position), io(s.body_offset), io(s.force), io(s.body), io(s.id), io(s.mass_of_body),
+      io(s.density_of_body), io(s.velocity_of_body);
 }
 
 } // namespace

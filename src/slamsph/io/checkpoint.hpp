@@ -22,7 +22,7 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::uint32_t checkpoint_format_version = 5;
+inline constexpr std::uint32_t checkpoint_format_version = 6; // 6: solids per body
 
 /// Run-loop state that a resumed run needs to continue its output exactly.
 struct RunProgress {

@@ -65,9 +65,9 @@ void write_particles_vtp(const std::filesystem::path& path, const Scene<2>& scen
   }
   for (std::size_t k = 0; k < s.size(); ++k) {
     points.insert(points.end(), {s.position[k][0], s.position[k][1], 0.0});
-    velocity.insert(velocity.end(), {s.velocity[k][0], s.velocity[k][1], 0.0});
+    velocity.insert(velocity.end(), {s.velocity(k)[0], s.velocity(k)[1], 0.0});
     pressure.push_back(0.0);
-    density.push_back(s.density[k]);
+    density.push_back(s.density(k));
     alpha.push_back(0.0);
     kind.push_back(s.body[k] < 0 ? 2 : 3 + s.body[k]);
     id.push_back(s.id[k]);

@@ -4,8 +4,10 @@
 #include "slamsph/core/vec.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -63,30 +65,61 @@ struct FluidParticles {
 inline constexpr std::int32_t tank_body = -1;
 inline constexpr std::int32_t gate_body = -2; // the dam-break gate, removed at release
 
-/// Boundary-force particles: the tank (body = -1) and rigid bodies (body >= 0).
+/// Boundary-force particles: the tank (body = -1), the dam-break gate (-2) and rigid bodies
+/// (body >= 0). The bodies translate only, so every particle of one body has the body's velocity,
+/// and one body's particles have one mass and one density: these are kept per body, by
+/// body_slot (the gate, the tank, then the bodies in order), not per particle (32 B less each).
 template <int Dim>
 struct SolidParticles {
   std::vector<Vec<Dim>> position;
-  std::vector<Vec<Dim>> velocity;
   std::vector<Vec<Dim>> body_offset; // position relative to the body's reference point
   std::vector<Vec<Dim>> force;       // reaction from the fluid, F_k [N/m]
-  std::vector<double> mass;
-  std::vector<double> density;
   std::vector<std::int32_t> body;
   std::vector<std::uint32_t> id;
+  std::vector<double> mass_of_body;       // m_k of each body's particles, by body_slot
+  std::vector<double> density_of_body;    // rho_k of each body's particles, by body_slot
+  std::vector<Vec<Dim>> velocity_of_body; // v_k of each body's particles, by body_slot
 
+  static std::size_t body_slot(std::int32_t body_index) {
+    return static_cast<std::size_t>(body_index - gate_body);
+  }
   std::size_t size() const { return position.size(); }
+  double mass(std::size_t k) const { return mass_of_body[body_slot(body[k])]; }
+  double density(std::size_t k) const { return density_of_body[body_slot(body[k])]; }
+  const Vec<Dim>& velocity(std::size_t k) const { return velocity_of_body[body_slot(body[k])]; }
+  void set_body_velocity(std::int32_t body_index, const Vec<Dim>& v) {
+    velocity_of_body[slot_of(body_index)] = v;
+  }
 
+  /// Adds a particle of body `body_index` (at rest); m and rho must be those of the body's
+  /// particles added before.
   void add(const Vec<Dim>& x, double m, double rho, std::int32_t body_index,
            const Vec<Dim>& offset) {
+    const std::size_t slot = slot_of(body_index);
+    if (std::isnan(mass_of_body[slot])) {
+      mass_of_body[slot] = m, density_of_body[slot] = rho;
+    } else if (mass_of_body[slot] != m || density_of_body[slot] != rho) {
+      throw std::invalid_argument("the particles of one solid body must have one mass and one "
+                                  "density");
+    }
     position.push_back(x);
-    velocity.push_back({});
     body_offset.push_back(offset);
     force.push_back({});
-    mass.push_back(m);
-    density.push_back(rho);
     body.push_back(body_index);
     id.push_back(static_cast<std::uint32_t>(id.size()));
+  }
+
+  /// body_slot(body_index), with the per-body fields made long enough for it (a slot with no
+  /// particle yet holds NaN as its mass and density, and rest)
+  std::size_t slot_of(std::int32_t body_index) {
+    if (body_index < gate_body) throw std::invalid_argument("solid particle of no body");
+    const std::size_t slot = body_slot(body_index);
+    if (slot >= mass_of_body.size()) {
+      mass_of_body.resize(slot + 1, std::numeric_limits<double>::quiet_NaN());
+      density_of_body.resize(slot + 1, std::numeric_limits<double>::quiet_NaN());
+      velocity_of_body.resize(slot + 1, Vec<Dim>{});
+    }
+    return slot;
   }
 
   /// Applies new[i] = old[order[i]] to all fields but `force`, which the reactions overwrite
@@ -102,13 +135,12 @@ struct SolidParticles {
     std::size_t kept = 0;
     for (std::size_t k = 0; k < size(); ++k) {
       if (body[k] == body_index) continue;
-      position[kept] = position[k], velocity[kept] = velocity[k];
-      body_offset[kept] = body_offset[k], force[kept] = force[k];
-      mass[kept] = mass[k], density[kept] = density[k], body[kept] = body[k], id[kept] = id[k];
+      position[kept] = position[k], body_offset[kept] = body_offset[k], force[kept] = force[k];
+      body[kept] = body[k], id[kept] = id[k];
       ++kept;
     }
-    position.resize(kept), velocity.resize(kept), body_offset.resize(kept), force.resize(kept);
-    mass.resize(kept), density.resize(kept), body.resize(kept), id.resize(kept);
+    position.resize(kept), body_offset.resize(kept), force.resize(kept);
+    body.resize(kept), id.resize(kept);
   }
 };
 
@@ -240,18 +272,14 @@ void SolidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t
                                                  std::vector<double>& scalar_scratch) {
   const detail::MovedBlocks moved = detail::moved_blocks(order);
   detail::permute(position, order, moved, force);
-  detail::permute(velocity, order, moved, force);
   detail::permute(body_offset, order, moved, force);
-  detail::permute(mass, order, moved, scalar_scratch);
-  detail::permute(density, order, moved, scalar_scratch);
   detail::permute(body, order, moved, scalar_scratch);
   detail::permute(id, order, moved, scalar_scratch);
 }
 
 template <int Dim>
 void SolidParticles<Dim>::shrink_to_fit() {
-  position.shrink_to_fit(), velocity.shrink_to_fit(), body_offset.shrink_to_fit();
-  force.shrink_to_fit(), mass.shrink_to_fit(), density.shrink_to_fit();
+  position.shrink_to_fit(), body_offset.shrink_to_fit(), force.shrink_to_fit();
   body.shrink_to_fit(), id.shrink_to_fit();
 }
 

@@ -51,7 +51,7 @@ constexpr double touchdown_stop_fraction = 0.9; // time.stop_after_touchdown: 10
 // nu per particle only with the viscosity switch
 constexpr double fluid_bytes_per_particle = 121.0;
 constexpr double switched_alpha_bytes_per_particle = 16.0;
-constexpr double solid_bytes_per_particle = 100.0;
+constexpr double solid_bytes_per_particle = 68.0; // (velocity, mass, density per body)
 
 struct CaseFigures {
   std::size_t water = 0, air = 0, tank = 0, body = 0;
