@@ -57,6 +57,9 @@ struct FluidParticles {
   /// `pressure` as the sort's cells): afterwards they hold old buffers or moved blocks of other
   /// fields until the force pass overwrites them.
   void reorder_for_force_pass(const std::vector<std::uint32_t>& order);
+  /// Room for `count` particles in every field, so that adding them does not grow the fields
+  /// (each growth would leave the old buffer behind in the heap: the scene's peak).
+  void reserve(std::size_t count);
   /// Frees the capacity that push_back left beyond size() (the scene is built particle by
   /// particle).
   void shrink_to_fit();
@@ -257,6 +260,14 @@ void FluidParticles<Dim>::reorder_for_force_pass(const std::vector<std::uint32_t
   if (alpha.size() == size()) detail::permute(alpha, order, moved, density_rate);
   detail::permute(phase, order, moved, pressure);
   detail::permute(id, order, moved, pressure);
+}
+
+template <int Dim>
+void FluidParticles<Dim>::reserve(std::size_t count) {
+  position.reserve(count), velocity.reserve(count), velocity_predicted.reserve(count);
+  acceleration.reserve(count), density.reserve(count), density_mid.reserve(count);
+  density_rate.reserve(count), pressure.reserve(count), alpha.reserve(count);
+  phase.reserve(count), id.reserve(count);
 }
 
 template <int Dim>

@@ -239,32 +239,37 @@ Scene<2> build_scene(const Case& c) {
   const double clearance = c.air_clearance * dp - 1e-9;
   if (c.water_gate) build_gate(c, scene, x0 + water_columns * dp);
 
-  auto add_air = [&](const Vec2& x) {
-    if (c.air_enabled && distance_to_solids(scene, x) >= clearance)
-      scene.fluid.add(x, Phase::air, air.rest_density);
-  };
-  for (int i = 0; i < tank_columns; ++i) {
-    const double column_x = x0 + (i + 0.5) * dp;
-    const bool water_column = i < water_columns;
-    if (water_column)
-      for (int j = 0; j < water_rows; ++j) {
-        const auto row = static_cast<std::size_t>(j);
-        const Vec2 x{column_x, water_row.centre[row]};
-        if (distance_to_solids(scene, x) <= 0.0) continue;
-        scene.fluid.add(x, Phase::water, water_row.density[row]);
+  // Each fluid particle's place, phase and density, in the order they are added: visited twice,
+  // to count the particles and then to add them to fields of that size.
+  const auto for_each_fluid_site = [&](const auto& visit) {
+    for (int i = 0; i < tank_columns; ++i) {
+      const double column_x = x0 + (i + 0.5) * dp;
+      const bool water_column = i < water_columns;
+      if (water_column)
+        for (int j = 0; j < water_rows; ++j) {
+          const auto row = static_cast<std::size_t>(j);
+          const Vec2 x{column_x, water_row.centre[row]};
+          if (distance_to_solids(scene, x) <= 0.0) continue;
+          visit(x, Phase::water, water_row.density[row]);
+        }
+      // Air fills the rest of the column on the uncompressed lattice, from the water's surface.
+      const double air_base = water_column ? water_surface : 0.0;
+      for (int k = 0; c.air_enabled && air_base + (k + 1) * dp <= tank_height + 1e-9; ++k) {
+        const Vec2 x{column_x, air_base + (k + 0.5) * dp};
+        if (distance_to_solids(scene, x) >= clearance) visit(x, Phase::air, air.rest_density);
       }
-    // Air fills the rest of the column on the uncompressed lattice, from the water's surface.
-    const double air_base = water_column ? water_surface : 0.0;
-    for (int k = 0; air_base + (k + 1) * dp <= tank_height + 1e-9; ++k)
-      add_air({column_x, air_base + (k + 0.5) * dp});
-  }
+    }
+  };
+  std::size_t fluid_count = 0;
+  for_each_fluid_site([&](const Vec2&, Phase, double) { ++fluid_count; });
+  scene.fluid.reserve(fluid_count);
+  for_each_fluid_site(
+      [&](const Vec2& x, Phase phase, double density) { scene.fluid.add(x, phase, density); });
   scene.fluid.shrink_to_fit();
   scene.solids.shrink_to_fit();
 #if defined(__GLIBC__)
-  // The vectors grew particle by particle, and their old buffers are free blocks between the
-  // fields in the heap, still resident (3 MB at 195 k): hand their pages back. (Reserving the
-  // vectors beforehand avoids the blocks too, but glibc then maps each field on its own, and
-  // the full P45 ran 3-10 % slower so: docs/performance.md.)
+  // The solids' vectors grew particle by particle, and their old buffers are free blocks in the
+  // heap, still resident: hand their pages back. (The fluid's fields were made to size.)
   malloc_trim(0);
 #endif
   return scene;
