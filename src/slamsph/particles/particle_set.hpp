@@ -60,9 +60,6 @@ struct FluidParticles {
   /// Room for `count` particles in every field, so that adding them does not grow the fields
   /// (each growth would leave the old buffer behind in the heap: the scene's peak).
   void reserve(std::size_t count);
-  /// Frees the capacity that push_back left beyond size() (the scene is built particle by
-  /// particle).
-  void shrink_to_fit();
 };
 
 inline constexpr std::int32_t tank_body = -1;
@@ -268,14 +265,6 @@ void FluidParticles<Dim>::reserve(std::size_t count) {
   acceleration.reserve(count), density.reserve(count), density_mid.reserve(count);
   density_rate.reserve(count), pressure.reserve(count), alpha.reserve(count);
   phase.reserve(count), id.reserve(count);
-}
-
-template <int Dim>
-void FluidParticles<Dim>::shrink_to_fit() {
-  position.shrink_to_fit(), velocity.shrink_to_fit(), velocity_predicted.shrink_to_fit();
-  acceleration.shrink_to_fit(), density.shrink_to_fit(), density_mid.shrink_to_fit();
-  density_rate.shrink_to_fit(), pressure.shrink_to_fit(), alpha.shrink_to_fit();
-  phase.shrink_to_fit(), id.shrink_to_fit();
 }
 
 template <int Dim>

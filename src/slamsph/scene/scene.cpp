@@ -265,7 +265,6 @@ Scene<2> build_scene(const Case& c) {
   scene.fluid.reserve(fluid_count);
   for_each_fluid_site(
       [&](const Vec2& x, Phase phase, double density) { scene.fluid.add(x, phase, density); });
-  scene.fluid.shrink_to_fit();
   scene.solids.shrink_to_fit();
 #if defined(__GLIBC__)
   // The solids' vectors grew particle by particle, and their old buffers are free blocks in the
