@@ -113,6 +113,7 @@ std::string run_in_own_process(const char* program, std::size_t index, int argc,
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipe_ends[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, pipe_ends[0]);
+  posix_spawn_file_actions_addclose(&actions, pipe_ends[1]); // (its copy is the run's stdout)
   pid_t child = 0;
   const int spawned =
       posix_spawn(&child, "/proc/self/exe", &actions, nullptr, arguments.data(), environ);
