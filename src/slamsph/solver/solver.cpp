@@ -484,16 +484,17 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
                 closest_r2 = std::min(closest_r2, r2);
                 if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
                 const double r = std::sqrt(r2);
-                solid_acceleration += boundary_force(boundary, sound_speed[phase_a], mass[phase_a],
-                                                     s.mass(k), x_ak, r);
+                const double mass_k = s.mass(k); // (its body's)
+                solid_acceleration +=
+                    boundary_force(boundary, sound_speed[phase_a], mass[phase_a], mass_k, x_ak, r);
                 solid_acceleration += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
                 if (background)
                   solid_acceleration += boundary_background_force(
                       boundary, kernel, scene_.phases[phase_a].background_pressure, rho_a, x_ak, r);
                 const Vec<Dim> v_ak = v_a - s.velocity(k);
                 if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
-                  solid_acceleration += boundary_viscous_force(
-                      boundary, kernel, wall_nu_a, rho_a, s.density(k), s.mass(k), x_ak, v_ak, r);
+                  solid_acceleration += boundary_viscous_force(boundary, kernel, wall_nu_a, rho_a,
+                                                               s.density(k), mass_k, x_ak, v_ak, r);
               }
           }
 
@@ -569,7 +570,9 @@ void Solver<Dim>::compute_solid_reactions() {
     for (std::size_t k = solid_grid_.cell_begin(cell); k < cell_end; ++k) {
       if (!reaction_wanted(k)) continue;
       const Vec<Dim> x_k = s.position[k];
-      const Vec<Dim> v_k = s.velocity(k);
+      const Vec<Dim> v_k = s.velocity(k); // its body's, as are its mass and density
+      const double mass_k = s.mass(k);
+      const double density_k = s.density(k);
       Vec<Dim> force{};
       for (int range = 0; range < range_count; ++range)
         for (std::uint32_t a = ranges[static_cast<std::size_t>(range)].begin;
@@ -580,7 +583,7 @@ void Solver<Dim>::compute_solid_reactions() {
           const double r = std::sqrt(r2);
           const int phase_a = static_cast<int>(f.phase[a]);
           Vec<Dim> acceleration_a =
-              boundary_force(boundary, sound_speed[phase_a], mass[phase_a], s.mass(k), x_ak, r);
+              boundary_force(boundary, sound_speed[phase_a], mass[phase_a], mass_k, x_ak, r);
           acceleration_a += boundary_core_force(boundary, sound_speed[phase_a], x_ak, r);
           if (background)
             acceleration_a += boundary_background_force(boundary, kernel,
@@ -590,7 +593,7 @@ void Solver<Dim>::compute_solid_reactions() {
           if (!ApproachingOnly || dot(v_ak, x_ak) < 0.0)
             acceleration_a +=
                 boundary_viscous_force(boundary, kernel, alpha_of(a) * wall_nu_per_alpha[phase_a],
-                                       f.density_mid[a], s.density(k), s.mass(k), x_ak, v_ak, r);
+                                       f.density_mid[a], density_k, mass_k, x_ak, v_ak, r);
           force -= mass[phase_a] * acceleration_a;
         }
       s.force[k] = force;
