@@ -29,8 +29,11 @@ using ReactionsTo = std::integral_constant<Reactions, where>;
 
 // The pair sum of particle a. Gather form (Symmetric false): a's terms (paper eqs. 1, 3-8) over
 // every candidate, returned. Symmetric form (docs/method.md C26): every candidate has an index
-// above a, and b's terms, equal and opposite, are added to `accumulators` with a's.
-template <int Dim, typename Real, bool ApproachingOnly, bool Symmetric, bool NuPerParticle>
+// above a, and b's terms, equal and opposite, are added to `accumulators` with a's. OwnPhaseOnly:
+// every candidate is of a's phase (CandidatePhases::own_only), so the unlike-phase terms, which
+// would be selected in no lane, are not formed.
+template <int Dim, typename Real, bool ApproachingOnly, bool Symmetric, bool NuPerParticle,
+          bool OwnPhaseOnly>
 [[gnu::always_inline]] inline FluidPairSums<Dim>
 fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConstants& constants,
                   const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
@@ -95,7 +98,7 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
       v_dot_x += (v_a[d] - velocity[b][d]) * x_ab[d];
     const Real rho_b = density[b];
     const Real inverse_rho_b = inverse_density[b];
-    const bool like_phase = phase_index[b] == phase_a;
+    const bool like_phase = OwnPhaseOnly || phase_index[b] == phase_a;
     const Real mass_b = like_phase ? own_mass : other_mass;
     // (without the viscosity switch nu is the phase's: a select, as for the mass)
     Real nu_b;
@@ -109,11 +112,13 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
 
     const Real pressure_ab = pressure_term(p_a, pressure[b], inverse_rho_a, inverse_rho_b);
     Real bracket = pressure_ab;
-    bracket += interface_term(like_phase ? Real(0) : unlike_interface_coefficient, pressure_ab);
+    // (for like phases the interface term is +0, which leaves every term's bits as they are)
+    if constexpr (!OwnPhaseOnly)
+      bracket += interface_term(like_phase ? Real(0) : unlike_interface_coefficient, pressure_ab);
     // both forms are evaluated and one is selected, so that the loop has no branch
     const ViscosityRatio<Real> like_ratio = like_phase_viscosity_fraction(nu_a, nu_b, rho_a, rho_b);
     const ViscosityRatio<Real> unlike_ratio =
-        unlike_phase_viscosity_fraction(nu_a, nu_b, rho_a, rho_b);
+        OwnPhaseOnly ? like_ratio : unlike_phase_viscosity_fraction(nu_a, nu_b, rho_a, rho_b);
     const Real viscous = viscosity_term(like_phase ? like_ratio : unlike_ratio, v_dot_x,
                                         std::max(r, r_min), eight_over_h);
     bracket += (!ApproachingOnly || v_dot_x < Real(0)) ? viscous : Real(0);
@@ -267,36 +272,53 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
 }
 
 // The sum for one arithmetic type and form, with the case's switches (viscosity on approaching
-// pairs only; nu per particle or per phase) taken out of the loop.
-template <typename Real, bool Symmetric>
+// pairs only; nu per particle or per phase) and, in the gather form, the candidates' phases taken
+// out of the loop.
+template <typename Real, bool Symmetric, bool OwnPhaseOnly>
 [[gnu::always_inline]] inline FluidPairSums<2>
-fluid_pair_sum_switched(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-                        const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
-                        const CandidateRange* ranges, int range_count, std::size_t a = 0,
-                        const FluidPairAccumulators<2, Real>* accumulators = nullptr) {
+fluid_pair_sum_of_phases(const FluidPairFields<2, Real>& fields,
+                         const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                         const FluidPairParticle<2>& particle, const CandidateRange* ranges,
+                         int range_count, std::size_t a,
+                         const FluidPairAccumulators<2, Real>* accumulators) {
   // (direct calls, no lambda: a lambda would be a function of its own, compiled for the baseline
   // instruction set rather than for each of the target clones that call it: 2.7x slower)
   if (fields.nu != nullptr) {
     if (constants.approaching_only)
-      return fluid_pair_sum_of<2, Real, true, Symmetric, true>(
+      return fluid_pair_sum_of<2, Real, true, Symmetric, true, OwnPhaseOnly>(
           fields, constants, kernel, particle, ranges, range_count, a, accumulators);
-    return fluid_pair_sum_of<2, Real, false, Symmetric, true>(fields, constants, kernel, particle,
-                                                              ranges, range_count, a, accumulators);
+    return fluid_pair_sum_of<2, Real, false, Symmetric, true, OwnPhaseOnly>(
+        fields, constants, kernel, particle, ranges, range_count, a, accumulators);
   }
   if (constants.approaching_only)
-    return fluid_pair_sum_of<2, Real, true, Symmetric, false>(fields, constants, kernel, particle,
-                                                              ranges, range_count, a, accumulators);
-  return fluid_pair_sum_of<2, Real, false, Symmetric, false>(fields, constants, kernel, particle,
-                                                             ranges, range_count, a, accumulators);
+    return fluid_pair_sum_of<2, Real, true, Symmetric, false, OwnPhaseOnly>(
+        fields, constants, kernel, particle, ranges, range_count, a, accumulators);
+  return fluid_pair_sum_of<2, Real, false, Symmetric, false, OwnPhaseOnly>(
+      fields, constants, kernel, particle, ranges, range_count, a, accumulators);
+}
+
+template <typename Real, bool Symmetric>
+[[gnu::always_inline]] inline FluidPairSums<2>
+fluid_pair_sum_switched(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
+                        const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
+                        const CandidateRange* ranges, int range_count,
+                        CandidatePhases candidate_phases, std::size_t a = 0,
+                        const FluidPairAccumulators<2, Real>* accumulators = nullptr) {
+  if (!Symmetric && candidate_phases == CandidatePhases::own_only)
+    return fluid_pair_sum_of_phases<Real, Symmetric, true>(fields, constants, kernel, particle,
+                                                           ranges, range_count, a, accumulators);
+  return fluid_pair_sum_of_phases<Real, Symmetric, false>(fields, constants, kernel, particle,
+                                                          ranges, range_count, a, accumulators);
 }
 
 template <typename Real>
 [[gnu::always_inline]] inline FluidPairSums<2>
 sum_fluid_pairs_as(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
                    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
-                   const CandidateRange* ranges, int range_count) {
+                   const CandidateRange* ranges, int range_count,
+                   CandidatePhases candidate_phases) {
   return fluid_pair_sum_switched<Real, false>(fields, constants, kernel, particle, ranges,
-                                              range_count);
+                                              range_count, candidate_phases);
 }
 
 template <typename Real>
@@ -306,8 +328,8 @@ add_fluid_pairs_symmetric_as(const FluidPairFields<2, Real>& fields,
                              const FluidPairParticle<2>& particle, std::size_t a,
                              const CandidateRange* ranges, int range_count,
                              const FluidPairAccumulators<2, Real>& accumulators) {
-  fluid_pair_sum_switched<Real, true>(fields, constants, kernel, particle, ranges, range_count, a,
-                                      &accumulators);
+  fluid_pair_sum_switched<Real, true>(fields, constants, kernel, particle, ranges, range_count,
+                                      CandidatePhases::any, a, &accumulators);
 }
 
 } // namespace
@@ -316,16 +338,18 @@ SLAMSPH_PAIR_CLONES
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
-                                 int range_count) {
-  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count);
+                                 int range_count, CandidatePhases candidate_phases) {
+  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count,
+                            candidate_phases);
 }
 
 SLAMSPH_PAIR_CLONES
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
-                                 int range_count) {
-  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count);
+                                 int range_count, CandidatePhases candidate_phases) {
+  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count,
+                            candidate_phases);
 }
 
 SLAMSPH_PAIR_CLONES

@@ -86,12 +86,18 @@ struct FluidPairAccumulators {
   std::size_t write_begin = 0, write_end = 0;
 };
 
+/// What the caller knows of the candidates' phases: `any`, or `own_only` where every candidate in
+/// the ranges is of a's phase (a cell whose whole stencil holds one fluid). With own_only the sum
+/// does not form the unlike-phase terms, and gives the same bits as with `any`.
+enum class CandidatePhases { any, own_only };
+
 /// The sums of particle a over the candidates in `ranges` (which may include a itself and
 /// particles beyond the support: both add exactly zero), in double-precision arithmetic.
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
-                                 int range_count);
+                                 int range_count,
+                                 CandidatePhases candidate_phases = CandidatePhases::any);
 
 /// The same in single-precision arithmetic: x_ab is formed in double and rounded to float, and
 /// the lanes' partial sums are added in a fixed pairwise tree, then returned in double
@@ -99,7 +105,8 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
-                                 int range_count);
+                                 int range_count,
+                                 CandidatePhases candidate_phases = CandidatePhases::any);
 
 /// The symmetric form (docs/method.md C26): every candidate in `ranges` has an index above a, so
 /// each pair is evaluated once, by its lower index. Adds a's terms (paper eqs. 1, 3-8) and, equal

@@ -11,6 +11,21 @@
 
 namespace slamsph {
 
+namespace {
+
+// own_only where every candidate in the ranges has the phase `own` (of the cell whose stencil they
+// are), else any.
+CandidatePhases phases_of_candidates(const std::vector<Phase>& phase, Phase own,
+                                     const CandidateRange* ranges, int range_count) {
+  unsigned other = 0; // nonzero once a candidate of another phase is seen (no branch per candidate)
+  for (int range = 0; range < range_count; ++range)
+    for (std::uint32_t b = ranges[range].begin; b < ranges[range].end; ++b)
+      other |= static_cast<unsigned>(phase[b] != own);
+  return other == 0 ? CandidatePhases::own_only : CandidatePhases::any;
+}
+
+} // namespace
+
 #pragma omp declare reduction(lowest:StateFaults                                                   \
                               : omp_out.merge(omp_in)) initializer(omp_priv = omp_orig)
 
@@ -452,6 +467,12 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
               if (begin < end)
                 solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
             });
+        // one fluid in the whole stencil (then the cell's own): the pair sum leaves out the
+        // unlike-phase terms
+        const CandidatePhases candidate_phases =
+            symmetric ? CandidatePhases::any
+                      : phases_of_candidates(f.phase, f.phase[fluid_grid_.cell_begin(cell)],
+                                             ranges.data(), range_count);
         for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
           const int phase_a = static_cast<int>(f.phase[a]);
           FluidPairSums<Dim> pair_sums;
@@ -461,10 +482,11 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
           } else {
             const FluidPairConstants& constants = pair_constants[static_cast<std::size_t>(phase_a)];
             const FluidPairParticle<Dim> particle = pair_particle(a);
-            pair_sums = single_precision ? sum_fluid_pairs(single_fields, constants, kernel,
-                                                           particle, ranges.data(), range_count)
-                                         : sum_fluid_pairs(fields, constants, kernel, particle,
-                                                           ranges.data(), range_count);
+            pair_sums = single_precision
+                            ? sum_fluid_pairs(single_fields, constants, kernel, particle,
+                                              ranges.data(), range_count, candidate_phases)
+                            : sum_fluid_pairs(fields, constants, kernel, particle, ranges.data(),
+                                              range_count, candidate_phases);
           }
 
           // the fluid-solid terms, where the cell has solid neighbours (what they read of a is
