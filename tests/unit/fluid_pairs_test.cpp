@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <type_traits>
 #include <vector>
@@ -466,4 +468,62 @@ TEST(FluidPairs, NuOfEachPhaseGivesTheBitsOfNuPerParticle) {
   }
   EXPECT_EQ(every_sum<double>(c, true), every_sum<double>(c, false));
   EXPECT_EQ(every_sum<float>(c, true), every_sum<float>(c, false));
+}
+
+namespace {
+
+// The gathered sums of every particle of c over the whole cloud, told `candidate_phases`, with nu
+// read per particle or (per_phase_nu) selected from the constants, as raw bits.
+template <typename Real>
+std::vector<std::uint64_t> gathered_bits(const Cloud& c, CandidatePhases candidate_phases,
+                                         bool approaching_only, bool per_phase_nu) {
+  const std::size_t n = c.position.size();
+  const SingleCloud single(c);
+  FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
+  if (per_phase_nu) fields.nu = nullptr;
+  const WendlandC2<2> kernel(h);
+  const std::vector<CandidateRange> everything{{0, static_cast<std::uint32_t>(n)}};
+  std::vector<std::uint64_t> bits;
+  for (std::size_t a = 0; a < n; ++a) {
+    const int phase_a = static_cast<int>(c.phase_index[a]);
+    FluidPairConstants k = constants_for(phase_a, approaching_only);
+    k.own_nu = 0.3 * nu_per_alpha(phase_a);
+    k.other_nu = 0.3 * nu_per_alpha(1 - phase_a);
+    const FluidPairSums<2> sums = sum_fluid_pairs(fields, k, kernel, pair_particle_of(c, a),
+                                                  everything.data(), 1, candidate_phases);
+    for (const double value : {sums.acceleration[0], sums.acceleration[1], sums.density_rate})
+      bits.push_back(std::bit_cast<std::uint64_t>(value));
+  }
+  return bits;
+}
+
+} // namespace
+
+TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
+  // Told that every candidate is of a's phase (a cell whose stencil holds one fluid), the sum
+  // leaves out the unlike-phase terms (the interface term, the harmonic viscosity, the selects).
+  // Over a cloud of one fluid, water and then air, it must give every bit of the general sum, in
+  // both precisions, with and without the approaching-only viscosity, nu per particle or per phase.
+  for (const int phase : {0, 1}) {
+    Cloud c = make_cloud(61, 41);
+    for (std::size_t i = 0; i < c.position.size(); ++i) {
+      c.phase_index[i] = phase;
+      c.nu[i] = c.alpha[i] * nu_per_alpha(phase);
+    }
+    for (const bool approaching_only : {false, true})
+      for (const bool per_phase_nu : {false, true}) {
+        EXPECT_EQ(
+            gathered_bits<double>(c, CandidatePhases::own_only, approaching_only, per_phase_nu),
+            gathered_bits<double>(c, CandidatePhases::any, approaching_only, per_phase_nu))
+            << "phase " << phase;
+        EXPECT_EQ(
+            gathered_bits<float>(c, CandidatePhases::own_only, approaching_only, per_phase_nu),
+            gathered_bits<float>(c, CandidatePhases::any, approaching_only, per_phase_nu))
+            << "phase " << phase;
+      }
+  }
+  // Over a cloud of both fluids the unlike-phase terms matter: the comparison above can fail.
+  const Cloud mixed = make_cloud(61, 41);
+  EXPECT_NE(gathered_bits<double>(mixed, CandidatePhases::own_only, false, false),
+            gathered_bits<double>(mixed, CandidatePhases::any, false, false));
 }

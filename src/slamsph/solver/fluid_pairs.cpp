@@ -275,12 +275,10 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
 // pairs only; nu per particle or per phase) and, in the gather form, the candidates' phases taken
 // out of the loop.
 template <typename Real, bool Symmetric, bool OwnPhaseOnly>
-[[gnu::always_inline]] inline FluidPairSums<2>
-fluid_pair_sum_of_phases(const FluidPairFields<2, Real>& fields,
-                         const FluidPairConstants& constants, const WendlandC2<2>& kernel,
-                         const FluidPairParticle<2>& particle, const CandidateRange* ranges,
-                         int range_count, std::size_t a,
-                         const FluidPairAccumulators<2, Real>* accumulators) {
+[[gnu::always_inline]] inline FluidPairSums<2> fluid_pair_sum_of_phases(
+    const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
+    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, const CandidateRange* ranges,
+    int range_count, std::size_t a, const FluidPairAccumulators<2, Real>* accumulators) {
   // (direct calls, no lambda: a lambda would be a function of its own, compiled for the baseline
   // instruction set rather than for each of the target clones that call it: 2.7x slower)
   if (fields.nu != nullptr) {
