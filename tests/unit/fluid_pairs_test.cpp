@@ -497,13 +497,40 @@ std::vector<std::uint64_t> gathered_bits(const Cloud& c, CandidatePhases candida
   return bits;
 }
 
+// The same with the symmetric form: each a over the candidates after it, the totals' bits.
+template <typename Real>
+std::vector<std::uint64_t> symmetric_bits(const Cloud& c, CandidatePhases candidate_phases,
+                                          bool approaching_only) {
+  const std::size_t n = c.position.size();
+  const SingleCloud single(c);
+  const FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
+  std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
+  std::vector<Real> density_rate(n);
+  const FluidPairAccumulators<2, Real> accumulators{
+      {acceleration[0].data(), acceleration[1].data()}, density_rate.data(), 0, n};
+  const WendlandC2<2> kernel(h);
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::vector<CandidateRange> after_a{
+        {static_cast<std::uint32_t>(a + 1), static_cast<std::uint32_t>(n)}};
+    add_fluid_pairs_symmetric(
+        fields, constants_for(static_cast<int>(c.phase_index[a]), approaching_only), kernel,
+        pair_particle_of(c, a), a, after_a.data(), 1, accumulators, candidate_phases);
+  }
+  std::vector<std::uint64_t> bits;
+  for (std::size_t a = 0; a < n; ++a)
+    for (const Real value : {acceleration[0][a], acceleration[1][a], density_rate[a]})
+      bits.push_back(std::bit_cast<std::uint64_t>(double(value)));
+  return bits;
+}
+
 } // namespace
 
 TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
   // Told that every candidate is of a's phase (a cell whose stencil holds one fluid), the sum
   // leaves out the unlike-phase terms (the interface term, the harmonic viscosity, the selects).
   // Over a cloud of one fluid, water and then air, it must give every bit of the general sum, in
-  // both precisions, with and without the approaching-only viscosity, nu per particle or per phase.
+  // both precisions, gathered and symmetric, with and without the approaching-only viscosity, nu
+  // per particle or per phase.
   for (const int phase : {0, 1}) {
     Cloud c = make_cloud(61, 41);
     for (std::size_t i = 0; i < c.position.size(); ++i) {
@@ -521,9 +548,19 @@ TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
             gathered_bits<float>(c, CandidatePhases::any, approaching_only, per_phase_nu))
             << "phase " << phase;
       }
+    for (const bool approaching_only : {false, true}) {
+      EXPECT_EQ(symmetric_bits<double>(c, CandidatePhases::own_only, approaching_only),
+                symmetric_bits<double>(c, CandidatePhases::any, approaching_only))
+          << "phase " << phase;
+      EXPECT_EQ(symmetric_bits<float>(c, CandidatePhases::own_only, approaching_only),
+                symmetric_bits<float>(c, CandidatePhases::any, approaching_only))
+          << "phase " << phase;
+    }
   }
   // Over a cloud of both fluids the unlike-phase terms matter: the comparison above can fail.
   const Cloud mixed = make_cloud(61, 41);
   EXPECT_NE(gathered_bits<double>(mixed, CandidatePhases::own_only, false, false),
             gathered_bits<double>(mixed, CandidatePhases::any, false, false));
+  EXPECT_NE(symmetric_bits<float>(mixed, CandidatePhases::own_only, false),
+            symmetric_bits<float>(mixed, CandidatePhases::any, false));
 }

@@ -272,8 +272,7 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
 }
 
 // The sum for one arithmetic type and form, with the case's switches (viscosity on approaching
-// pairs only; nu per particle or per phase) and, in the gather form, the candidates' phases taken
-// out of the loop.
+// pairs only; nu per particle or per phase) and the candidates' phases taken out of the loop.
 template <typename Real, bool Symmetric, bool OwnPhaseOnly>
 [[gnu::always_inline]] inline FluidPairSums<2> fluid_pair_sum_of_phases(
     const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
@@ -302,7 +301,7 @@ fluid_pair_sum_switched(const FluidPairFields<2, Real>& fields, const FluidPairC
                         const CandidateRange* ranges, int range_count,
                         CandidatePhases candidate_phases, std::size_t a = 0,
                         const FluidPairAccumulators<2, Real>* accumulators = nullptr) {
-  if (!Symmetric && candidate_phases == CandidatePhases::own_only)
+  if (candidate_phases == CandidatePhases::own_only)
     return fluid_pair_sum_of_phases<Real, Symmetric, true>(fields, constants, kernel, particle,
                                                            ranges, range_count, a, accumulators);
   return fluid_pair_sum_of_phases<Real, Symmetric, false>(fields, constants, kernel, particle,
@@ -320,14 +319,13 @@ sum_fluid_pairs_as(const FluidPairFields<2, Real>& fields, const FluidPairConsta
 }
 
 template <typename Real>
-[[gnu::always_inline]] inline void
-add_fluid_pairs_symmetric_as(const FluidPairFields<2, Real>& fields,
-                             const FluidPairConstants& constants, const WendlandC2<2>& kernel,
-                             const FluidPairParticle<2>& particle, std::size_t a,
-                             const CandidateRange* ranges, int range_count,
-                             const FluidPairAccumulators<2, Real>& accumulators) {
+[[gnu::always_inline]] inline void add_fluid_pairs_symmetric_as(
+    const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
+    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, std::size_t a,
+    const CandidateRange* ranges, int range_count,
+    const FluidPairAccumulators<2, Real>& accumulators, CandidatePhases candidate_phases) {
   fluid_pair_sum_switched<Real, true>(fields, constants, kernel, particle, ranges, range_count,
-                                      CandidatePhases::any, a, &accumulators);
+                                      candidate_phases, a, &accumulators);
 }
 
 } // namespace
@@ -355,9 +353,10 @@ void add_fluid_pairs_symmetric(const FluidPairFields<2>& fields,
                                const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                const FluidPairParticle<2>& particle, std::size_t a,
                                const CandidateRange* ranges, int range_count,
-                               const FluidPairAccumulators<2, double>& accumulators) {
+                               const FluidPairAccumulators<2, double>& accumulators,
+                               CandidatePhases candidate_phases) {
   add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
-                               accumulators);
+                               accumulators, candidate_phases);
 }
 
 SLAMSPH_PAIR_CLONES
@@ -365,9 +364,10 @@ void add_fluid_pairs_symmetric(const FluidPairFields<2, float>& fields,
                                const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                const FluidPairParticle<2>& particle, std::size_t a,
                                const CandidateRange* ranges, int range_count,
-                               const FluidPairAccumulators<2, float>& accumulators) {
+                               const FluidPairAccumulators<2, float>& accumulators,
+                               CandidatePhases candidate_phases) {
   add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
-                               accumulators);
+                               accumulators, candidate_phases);
 }
 
 } // namespace slamsph

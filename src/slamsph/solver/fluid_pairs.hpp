@@ -111,16 +111,19 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
 /// The symmetric form (docs/method.md C26): every candidate in `ranges` has an index above a, so
 /// each pair is evaluated once, by its lower index. Adds a's terms (paper eqs. 1, 3-8) and, equal
 /// and opposite, b's terms to `accumulators`: b's as each group is done, a's lanes once all its
-/// pairs are done, in the fixed order of the lanes (as in sum_fluid_pairs).
+/// pairs are done, in the fixed order of the lanes (as in sum_fluid_pairs). candidate_phases as
+/// in sum_fluid_pairs.
 void add_fluid_pairs_symmetric(const FluidPairFields<2>& fields,
                                const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                const FluidPairParticle<2>& particle, std::size_t a,
                                const CandidateRange* ranges, int range_count,
-                               const FluidPairAccumulators<2, double>& accumulators);
+                               const FluidPairAccumulators<2, double>& accumulators,
+                               CandidatePhases candidate_phases = CandidatePhases::any);
 void add_fluid_pairs_symmetric(const FluidPairFields<2, float>& fields,
                                const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                const FluidPairParticle<2>& particle, std::size_t a,
                                const CandidateRange* ranges, int range_count,
-                               const FluidPairAccumulators<2, float>& accumulators);
+                               const FluidPairAccumulators<2, float>& accumulators,
+                               CandidatePhases candidate_phases = CandidatePhases::any);
 
 } // namespace slamsph

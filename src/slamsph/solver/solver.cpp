@@ -393,6 +393,16 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
             const std::size_t cell = static_cast<std::size_t>(row) * row_length + column;
             const std::uint32_t cell_end = fluid_grid_.cell_begin(cell + 1);
             const std::array<int, Dim> centre{column, row};
+            if (fluid_grid_.cell_begin(cell) == cell_end) continue;
+            // one fluid in the cell's whole stencil, which holds every particle's forward ranges
+            std::array<CandidateRange, CellGrid<Dim>::stencil_rows> stencil;
+            int stencil_count = 0;
+            fluid_grid_.for_each_neighbour_range_of_cell(
+                centre, [&](std::uint32_t begin, std::uint32_t end) {
+                  stencil[static_cast<std::size_t>(stencil_count++)] = {begin, end};
+                });
+            const CandidatePhases candidate_phases = phases_of_candidates(
+                f.phase, f.phase[fluid_grid_.cell_begin(cell)], stencil.data(), stencil_count);
             for (std::uint32_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
               std::array<CandidateRange, 2> ranges;
               int range_count = 0;
@@ -400,9 +410,10 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
                   centre, a, [&](std::uint32_t begin, std::uint32_t end) {
                     ranges[static_cast<std::size_t>(range_count++)] = {begin, end};
                   });
-              add_fluid_pairs_symmetric(
-                  pair_fields, pair_constants[static_cast<std::size_t>(f.phase[a])], kernel,
-                  pair_particle(a), a, ranges.data(), range_count, row_accumulators);
+              add_fluid_pairs_symmetric(pair_fields,
+                                        pair_constants[static_cast<std::size_t>(f.phase[a])],
+                                        kernel, pair_particle(a), a, ranges.data(), range_count,
+                                        row_accumulators, candidate_phases);
             }
           }
         }
