@@ -4,370 +4,114 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <string_view>
 #include <type_traits>
 
-// The sum is compiled for x86-64-v4 (AVX-512), v3 (AVX2) and the baseline, and the loader picks
-// the best the machine has. The whole build uses -ffp-contract=off, so every version rounds each
-// operation alike and all give the same bits.
-// (-DSLAMSPH_NO_PAIR_CLONES builds the baseline alone, to compare.)
+// The sum (fluid_pairs_body.hpp) is built twice on x86-64 with GCC:
+// - for x86-64-v4 (AVX-512), whose skip test compares all lanes of a group at once, and
+// - "portable": compiled for v3 (AVX2) and the baseline (target clones, the loader picks).
+// Each call takes the AVX-512 build where the machine has it. The whole build uses
+// -ffp-contract=off, so every version rounds each operation alike and all give the same bits; the
+// skip tests decide alike (docs/performance.md).
+// (-DSLAMSPH_NO_PAIR_CLONES builds the baseline alone, to compare; so do other compilers.)
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) &&                             \
     !defined(SLAMSPH_NO_PAIR_CLONES)
-#define SLAMSPH_PAIR_CLONES                                                                        \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define SLAMSPH_PAIR_CLONES
+#define SLAMSPH_PAIR_BUILDS_AVX512 1
+#include <immintrin.h>
 #endif
 
 namespace slamsph {
 namespace {
 
-// Where a group's terms of the other particle b go (the symmetric form only).
-enum class Reactions { none, to_accumulators, to_lanes };
-template <Reactions where>
-using ReactionsTo = std::integral_constant<Reactions, where>;
-
-// The pair sum of particle a. Gather form (Symmetric false): a's terms (paper eqs. 1, 3-8) over
-// every candidate, returned. Symmetric form (docs/method.md C26): every candidate has an index
-// above a, and b's terms, equal and opposite, are added to `accumulators` with a's. OwnPhaseOnly:
-// every candidate is of a's phase (CandidatePhases::own_only), so the unlike-phase terms, which
-// would be selected in no lane, are not formed.
-template <int Dim, typename Real, bool ApproachingOnly, bool Symmetric, bool NuPerParticle,
-          bool OwnPhaseOnly>
-[[gnu::always_inline]] inline FluidPairSums<Dim>
-fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConstants& constants,
-                  const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
-                  const CandidateRange* ranges, int range_count, std::size_t a = 0,
-                  const FluidPairAccumulators<Dim, Real>* accumulators = nullptr) {
-  constexpr int lanes = pair_lanes_of<Real>;
-  const Vec<Dim>* position = fields.position;
-  const PairVelocity<Dim, Real>* velocity = fields.velocity;
-  const Real* density = fields.density;
-  const Real* inverse_density = fields.inverse_density;
-  const Real* pressure = fields.pressure;
-  const Real* nu = fields.nu;
-  const Real* phase_index = fields.phase_index;
-  const Vec<Dim> x_a = particle.position;
-  std::array<Real, Dim> v_a;
-  for (int d = 0; d < Dim; ++d)
-    v_a[d] = Real(particle.velocity[d]);
-  const Real rho_a = Real(particle.density);
-  const Real inverse_rho_a = Real(particle.inverse_density);
-  // The background pressure P_bg of a and of every b, added here once (docs/method.md C22; 0 in
-  // the paper): the pressure and interface terms see (P_a + P_bg) + (P_b + P_bg)
-  const Real p_a = Real(particle.pressure + 2.0 * constants.background_pressure);
-  const Real nu_a = Real(particle.nu);
-  const Real phase_a = Real(particle.phase_index);
-  // local copies: a select between two loads from memory would keep a branch in the loop
-  const Real own_mass = Real(constants.own_mass), other_mass = Real(constants.other_mass);
-  const Real unlike_interface_coefficient = Real(constants.unlike_interface_coefficient);
-  const Real r_min = Real(constants.r_min);
-  const Real eight_over_h = Real(constants.eight_over_smoothing_length);
-  const Real own_nu = Real(constants.own_nu), other_nu = Real(constants.other_nu);
-  // the symmetric form: m_a, m_a / rho_a, and where b's terms go
-  const Real mass_a = own_mass;
-  const Real volume_a = own_mass * inverse_rho_a;
-  std::array<Real*, Dim> reaction_acceleration{};
-  Real* reaction_density_rate = nullptr;
-  if constexpr (Symmetric) {
-    for (int d = 0; d < Dim; ++d)
-      reaction_acceleration[d] = accumulators->acceleration[d];
-    reaction_density_rate = accumulators->density_rate;
-  }
-
-  std::array<std::array<Real, lanes>, Dim> acceleration_lanes{};
-  std::array<Real, lanes> density_rate_lanes{};
-  // b's terms of a group, when they cannot be added in place (Reactions::to_lanes)
-  std::array<std::array<Real, lanes>, Dim> reaction_acceleration_lanes;
-  std::array<Real, lanes> reaction_density_rate_lanes;
-  // One candidate b in one lane; in_range is 1, or 0 for a lane that only pads a group.
-  const auto add_pair = [&](int lane, std::size_t b, Real in_range, auto reactions)
-      __attribute__((always_inline)) {
-    // x_ab in double, where it is a small difference of two large numbers, then in Real
-    std::array<Real, Dim> x_ab;
-    for (int d = 0; d < Dim; ++d)
-      x_ab[d] = Real(x_a[d] - position[b][d]);
-    Real r_squared = Real(0);
-    for (int d = 0; d < Dim; ++d)
-      r_squared += x_ab[d] * x_ab[d];
-    const Real r = std::sqrt(r_squared);
-    // grad_a W_ab = grad_factor x_ab: zero outside the support, and x_ab = 0 for b = a
-    const Real grad_factor = in_range * kernel.gradient_factor_unchecked(r);
-    Real v_dot_x = Real(0);
-    for (int d = 0; d < Dim; ++d)
-      v_dot_x += (v_a[d] - velocity[b][d]) * x_ab[d];
-    const Real rho_b = density[b];
-    const Real inverse_rho_b = inverse_density[b];
-    const bool like_phase = OwnPhaseOnly || phase_index[b] == phase_a;
-    const Real mass_b = like_phase ? own_mass : other_mass;
-    // (without the viscosity switch nu is the phase's: a select, as for the mass)
-    Real nu_b;
-    if constexpr (NuPerParticle)
-      nu_b = nu[b];
-    else
-      nu_b = like_phase ? own_nu : other_nu;
-
-    density_rate_lanes[lane] +=
-        continuity_term(rho_a, mass_b * inverse_rho_b, grad_factor * v_dot_x);
-
-    const Real pressure_ab = pressure_term(p_a, pressure[b], inverse_rho_a, inverse_rho_b);
-    Real bracket = pressure_ab;
-    // (for like phases the interface term is +0, which leaves every term's bits as they are)
-    if constexpr (!OwnPhaseOnly)
-      bracket += interface_term(like_phase ? Real(0) : unlike_interface_coefficient, pressure_ab);
-    // both forms are evaluated and one is selected, so that the loop has no branch
-    const ViscosityRatio<Real> like_ratio = like_phase_viscosity_fraction(nu_a, nu_b, rho_a, rho_b);
-    const ViscosityRatio<Real> unlike_ratio =
-        OwnPhaseOnly ? like_ratio : unlike_phase_viscosity_fraction(nu_a, nu_b, rho_a, rho_b);
-    const Real viscous = viscosity_term(like_phase ? like_ratio : unlike_ratio, v_dot_x,
-                                        std::max(r, r_min), eight_over_h);
-    bracket += (!ApproachingOnly || v_dot_x < Real(0)) ? viscous : Real(0);
-    // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
-    for (int d = 0; d < Dim; ++d)
-      acceleration_lanes[d][lane] -= mass_b * bracket * grad_factor * x_ab[d];
-
-    // b's terms, the same equations seen from b: x_ba = -x_ab, v_ba = -v_ab and grad_b W_ba =
-    // -grad_a W_ab, with the bracket symmetric in a and b
-    if constexpr (decltype(reactions)::value != Reactions::none) {
-      // Continuity (paper eq. 1) of b: rho_b (m_a/rho_a) v_ba . grad_b W_ba
-      const Real density_rate_b = continuity_term(rho_b, volume_a, grad_factor * v_dot_x);
-      // Momentum (paper eq. 3) of b: -m_a [ ... ] grad_b W_ba
-      std::array<Real, Dim> acceleration_b;
-      for (int d = 0; d < Dim; ++d)
-        acceleration_b[d] = mass_a * bracket * grad_factor * x_ab[d];
-      if constexpr (decltype(reactions)::value == Reactions::to_accumulators) {
-        reaction_density_rate[b] += density_rate_b;
-        for (int d = 0; d < Dim; ++d)
-          reaction_acceleration[d][b] += acceleration_b[d];
-      } else {
-        reaction_density_rate_lanes[lane] = density_rate_b;
-        for (int d = 0; d < Dim; ++d)
-          reaction_acceleration_lanes[d][lane] = acceleration_b[d];
-      }
-    }
-  };
-  // where b's terms of a group go: nowhere in the gather form; in place in the symmetric one
-  using InPlace = std::conditional_t<Symmetric, ReactionsTo<Reactions::to_accumulators>,
-                                     ReactionsTo<Reactions::none>>;
-
-  // Whether any of the candidates in lanes [lane_first, lane_end) of the group that starts at
-  // `group` lies within 2h (1 + 1e-4) of a, by x_ab in double as the pair terms form it. In the
-  // gather form a group with none is skipped: it adds exactly nothing (its other lanes, the
-  // padding of a range's last group, are weighted 0). Beyond that radius the kernel's s = 1 -
-  // r/(2h) is negative in every lane, in double and in float (r, rounded to Real, and r/(2h) are
-  // within 1e-6 of exact), so grad_a W_ab = 0 and every term is +0 or -0; a running sum starts at
-  // +0 and so is never -0, and adding a zero leaves it unchanged to the bit. About a third of the
-  // gather's groups of 8 hold no candidate within the support (scripts/pair_lanes.py; testing the
-  // padding lanes of a range's last group too evaluated 8 % more groups); of the symmetric form's
-  // groups of 16, whose ranges start after a, 4 %: too few to pay for the test
-  // (docs/performance.md).
-  constexpr bool skip_far_groups = !Symmetric;
-  const double skip_radius = 1.0001 * kernel.support_radius();
-  const double skip_radius_squared = skip_radius * skip_radius;
-  const auto any_near = [&](std::size_t group, int lane_first, int lane_end)
-      __attribute__((always_inline)) {
-    if constexpr (!skip_far_groups) {
-      return true;
-    } else {
-      double closest_squared = std::numeric_limits<double>::infinity();
-      // (clang, which builds only the fuzz target, does not vectorise this minimum and says so;
-      // GCC does, and the measured gain is GCC's)
-#if defined(__clang__)
-#pragma clang diagnostic push
-#pragma clang diagnostic ignored "-Wpass-failed"
+namespace portable {
+#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
+#define SLAMSPH_PAIR_TARGETS __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SLAMSPH_PAIR_TARGETS
 #endif
-#pragma omp simd reduction(min : closest_squared)
-      for (int lane = 0; lane < lanes; ++lane) {
-        const std::size_t b = group + static_cast<std::size_t>(lane);
-        double r_squared = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          const double x_ab = x_a[d] - position[b][d];
-          r_squared += x_ab * x_ab;
-        }
-        const bool in_range = (lane >= lane_first) & (lane < lane_end);
-        closest_squared = std::min(closest_squared,
-                                   in_range ? r_squared : std::numeric_limits<double>::infinity());
-      }
-#if defined(__clang__)
-#pragma clang diagnostic pop
+#include "slamsph/solver/fluid_pairs_body.hpp"
+#undef SLAMSPH_PAIR_TARGETS
+} // namespace portable
+
+#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
+#pragma GCC push_options
+#pragma GCC target("arch=x86-64-v4")
+namespace avx512 {
+#define SLAMSPH_PAIR_TARGETS
+#define SLAMSPH_PAIR_AVX512 1
+#include "slamsph/solver/fluid_pairs_body.hpp"
+#undef SLAMSPH_PAIR_AVX512
+#undef SLAMSPH_PAIR_TARGETS
+} // namespace avx512
+#pragma GCC pop_options
+
+// Whether the machine runs x86-64-v4 code; SLAMSPH_PAIR_BUILD=portable in the environment says no
+// (to compare the builds' bits: tests/cli/determinism.sh).
+bool machine_has_avx512() {
+  static const bool has = [] {
+    const char* forced = std::getenv("SLAMSPH_PAIR_BUILD");
+    if (forced != nullptr && std::string_view(forced) == "portable") return false;
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("x86-64-v4") != 0;
+  }();
+  return has;
+}
 #endif
-      return closest_squared < skip_radius_squared;
-    }
-  };
-
-  const std::size_t n = fields.count;
-  for (int range = 0; range < range_count; ++range) {
-    const std::size_t end = ranges[range].end;
-    std::size_t first = ranges[range].begin; // 64-bit indices: the loads are seen as contiguous
-    for (; first + lanes <= end; first += lanes) {
-      if (!any_near(first, 0, lanes)) continue;
-#pragma omp simd
-      for (int lane = 0; lane < lanes; ++lane)
-        add_pair(lane, first + static_cast<std::size_t>(lane), Real(1), InPlace{});
-    }
-    if (first == end) continue;
-    if (n >= lanes) {
-      // The range's last, partial group, as the `lanes` particles that end where the range
-      // ends (or start at 0): contiguous loads, and the lanes outside [first, end) count zero.
-      const std::size_t group = std::min<std::size_t>(end >= lanes ? end - lanes : 0, n - lanes);
-      const int lane_first = static_cast<int>(first - group);
-      const int lane_end = static_cast<int>(end - group);
-      if (!any_near(group, lane_first, lane_end)) continue;
-      // In the symmetric form b's terms are added in place where no other thread may be
-      // writing to the group (the padding lanes add exactly zero), else lane by lane.
-      if (!Symmetric ||
-          (group >= accumulators->write_begin && group + lanes <= accumulators->write_end)) {
-#pragma omp simd
-        for (int lane = 0; lane < lanes; ++lane)
-          add_pair(lane, group + static_cast<std::size_t>(lane),
-                   ((lane >= lane_first) & (lane < lane_end)) ? Real(1) : Real(0), InPlace{});
-      } else if constexpr (Symmetric) {
-#pragma omp simd
-        for (int lane = 0; lane < lanes; ++lane)
-          add_pair(lane, group + static_cast<std::size_t>(lane),
-                   ((lane >= lane_first) & (lane < lane_end)) ? Real(1) : Real(0),
-                   ReactionsTo<Reactions::to_lanes>{});
-        for (int lane = lane_first; lane < lane_end; ++lane) {
-          const std::size_t b = group + static_cast<std::size_t>(lane);
-          reaction_density_rate[b] += reaction_density_rate_lanes[lane];
-          for (int d = 0; d < Dim; ++d)
-            reaction_acceleration[d][b] += reaction_acceleration_lanes[d][lane];
-        }
-      }
-    } else { // fewer fluid particles than lanes: one lane per remaining candidate
-      const int remaining = static_cast<int>(end - first);
-      for (int lane = 0; lane < remaining; ++lane)
-        add_pair(lane, first + static_cast<std::size_t>(lane), Real(1), InPlace{});
-    }
-  }
-
-  FluidPairSums<Dim> sums;
-  if constexpr (std::is_same_v<Real, float>) {
-    // the lanes' partial sums pairwise, in a fixed tree (lane i + lane i + width), then in double
-#pragma GCC unroll 8
-    for (int width = lanes / 2; width >= 1; width /= 2)
-#pragma GCC unroll 16
-      for (int lane = 0; lane < width; ++lane) {
-        for (int d = 0; d < Dim; ++d)
-          acceleration_lanes[d][lane] += acceleration_lanes[d][lane + width];
-        density_rate_lanes[lane] += density_rate_lanes[lane + width];
-      }
-    for (int d = 0; d < Dim; ++d)
-      sums.acceleration[d] = double(acceleration_lanes[d][0]);
-    sums.density_rate = double(density_rate_lanes[0]);
-  } else {
-    // the lanes' partial sums in lane order
-    for (int lane = 0; lane < lanes; ++lane) {
-      for (int d = 0; d < Dim; ++d)
-        sums.acceleration[d] += acceleration_lanes[d][lane];
-      sums.density_rate += density_rate_lanes[lane];
-    }
-  }
-  if constexpr (Symmetric) { // a's own terms, once all its pairs are done
-    for (int d = 0; d < Dim; ++d)
-      reaction_acceleration[d][a] += Real(sums.acceleration[d]);
-    reaction_density_rate[a] += Real(sums.density_rate);
-  }
-  return sums;
-}
-
-// The sum for one arithmetic type and form, with the case's switches (viscosity on approaching
-// pairs only; nu per particle or per phase) and the candidates' phases taken out of the loop.
-template <typename Real, bool Symmetric, bool OwnPhaseOnly>
-[[gnu::always_inline]] inline FluidPairSums<2> fluid_pair_sum_of_phases(
-    const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, const CandidateRange* ranges,
-    int range_count, std::size_t a, const FluidPairAccumulators<2, Real>* accumulators) {
-  // (direct calls, no lambda: a lambda would be a function of its own, compiled for the baseline
-  // instruction set rather than for each of the target clones that call it: 2.7x slower)
-  if (fields.nu != nullptr) {
-    if (constants.approaching_only)
-      return fluid_pair_sum_of<2, Real, true, Symmetric, true, OwnPhaseOnly>(
-          fields, constants, kernel, particle, ranges, range_count, a, accumulators);
-    return fluid_pair_sum_of<2, Real, false, Symmetric, true, OwnPhaseOnly>(
-        fields, constants, kernel, particle, ranges, range_count, a, accumulators);
-  }
-  if (constants.approaching_only)
-    return fluid_pair_sum_of<2, Real, true, Symmetric, false, OwnPhaseOnly>(
-        fields, constants, kernel, particle, ranges, range_count, a, accumulators);
-  return fluid_pair_sum_of<2, Real, false, Symmetric, false, OwnPhaseOnly>(
-      fields, constants, kernel, particle, ranges, range_count, a, accumulators);
-}
-
-template <typename Real, bool Symmetric>
-[[gnu::always_inline]] inline FluidPairSums<2>
-fluid_pair_sum_switched(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-                        const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
-                        const CandidateRange* ranges, int range_count,
-                        CandidatePhases candidate_phases, std::size_t a = 0,
-                        const FluidPairAccumulators<2, Real>* accumulators = nullptr) {
-  if (candidate_phases == CandidatePhases::own_only)
-    return fluid_pair_sum_of_phases<Real, Symmetric, true>(fields, constants, kernel, particle,
-                                                           ranges, range_count, a, accumulators);
-  return fluid_pair_sum_of_phases<Real, Symmetric, false>(fields, constants, kernel, particle,
-                                                          ranges, range_count, a, accumulators);
-}
-
-template <typename Real>
-[[gnu::always_inline]] inline FluidPairSums<2>
-sum_fluid_pairs_as(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-                   const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
-                   const CandidateRange* ranges, int range_count,
-                   CandidatePhases candidate_phases) {
-  return fluid_pair_sum_switched<Real, false>(fields, constants, kernel, particle, ranges,
-                                              range_count, candidate_phases);
-}
-
-template <typename Real>
-[[gnu::always_inline]] inline void add_fluid_pairs_symmetric_as(
-    const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, std::size_t a,
-    const CandidateRange* ranges, int range_count,
-    const FluidPairAccumulators<2, Real>& accumulators, CandidatePhases candidate_phases) {
-  fluid_pair_sum_switched<Real, true>(fields, constants, kernel, particle, ranges, range_count,
-                                      candidate_phases, a, &accumulators);
-}
 
 } // namespace
 
-SLAMSPH_PAIR_CLONES
+bool pair_sum_uses_avx512() {
+#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
+  return machine_has_avx512();
+#else
+  return false;
+#endif
+}
+
+#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
+#define SLAMSPH_PAIR_DISPATCH(call) return machine_has_avx512() ? avx512::call : portable::call
+#else
+#define SLAMSPH_PAIR_DISPATCH(call) return portable::call
+#endif
+
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count, CandidatePhases candidate_phases) {
-  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count,
-                            candidate_phases);
+  SLAMSPH_PAIR_DISPATCH(
+      gather(fields, constants, kernel, particle, ranges, range_count, candidate_phases));
 }
 
-SLAMSPH_PAIR_CLONES
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2, float>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count, CandidatePhases candidate_phases) {
-  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count,
-                            candidate_phases);
+  SLAMSPH_PAIR_DISPATCH(
+      gather(fields, constants, kernel, particle, ranges, range_count, candidate_phases));
 }
 
-SLAMSPH_PAIR_CLONES
 void add_fluid_pairs_symmetric(const FluidPairFields<2>& fields,
                                const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                const FluidPairParticle<2>& particle, std::size_t a,
                                const CandidateRange* ranges, int range_count,
                                const FluidPairAccumulators<2, double>& accumulators,
                                CandidatePhases candidate_phases) {
-  add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
-                               accumulators, candidate_phases);
+  SLAMSPH_PAIR_DISPATCH(symmetric(fields, constants, kernel, particle, a, ranges, range_count,
+                                  accumulators, candidate_phases));
 }
 
-SLAMSPH_PAIR_CLONES
 void add_fluid_pairs_symmetric(const FluidPairFields<2, float>& fields,
                                const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                const FluidPairParticle<2>& particle, std::size_t a,
                                const CandidateRange* ranges, int range_count,
                                const FluidPairAccumulators<2, float>& accumulators,
                                CandidatePhases candidate_phases) {
-  add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
-                               accumulators, candidate_phases);
+  SLAMSPH_PAIR_DISPATCH(symmetric(fields, constants, kernel, particle, a, ranges, range_count,
+                                  accumulators, candidate_phases));
 }
+
+#undef SLAMSPH_PAIR_DISPATCH
 
 } // namespace slamsph
