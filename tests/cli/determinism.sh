@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The same case for a few hundred steps with 1 and 2 threads gives byte-identical timeseries.csv,
 # with the pair sum in double and in float (physics.pair_precision, docs/method.md C25), gathered
-# and symmetric (physics.pair_sum, C26); and so does the pair sum's portable build (AVX2 or
-# baseline, SLAMSPH_PAIR_BUILD=portable) against the AVX-512 build, on a machine that has it.
+# and symmetric (physics.pair_sum, C26); and so do the pair sum's AVX2 and baseline builds
+# (SLAMSPH_PAIR_BUILD=avx2, baseline) against the best build the machine has (AVX-512 where it
+# has it).
 set -eu
 slamsph=$1 case_file=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -21,10 +22,12 @@ for pair_sum in gather symmetric; do
     [ "$rows" -gt 100 ]
     cmp "$work/$mode-t1/timeseries.csv" "$work/$mode-t2/timeseries.csv"
     echo "$mode: byte-identical with 1 and 2 threads"
-    SLAMSPH_PAIR_BUILD=portable "$slamsph" run "$case_file" --threads 2 --out "$work/$mode-portable" \
-      "${common[@]}" --set physics.pair_precision=$precision --set physics.pair_sum=$pair_sum
-    cmp "$work/$mode-t1/timeseries.csv" "$work/$mode-portable/timeseries.csv"
-    echo "$mode: byte-identical with the pair sum's portable build"
+    for build in avx2 baseline; do
+      SLAMSPH_PAIR_BUILD=$build "$slamsph" run "$case_file" --threads 2 --out "$work/$mode-$build" \
+        "${common[@]}" --set physics.pair_precision=$precision --set physics.pair_sum=$pair_sum
+      cmp "$work/$mode-t1/timeseries.csv" "$work/$mode-$build/timeseries.csv"
+      echo "$mode: byte-identical with the pair sum's $build build"
+    done
   done
 done
 # different computations: identical files would mean an option is ignored

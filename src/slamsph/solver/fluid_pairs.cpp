@@ -9,71 +9,90 @@
 #include <string_view>
 #include <type_traits>
 
-// The sum (fluid_pairs_body.hpp) is built twice on x86-64 with GCC:
-// - for x86-64-v4 (AVX-512), whose skip test compares all lanes of a group at once, and
-// - "portable": compiled for v3 (AVX2) and the baseline (target clones, the loader picks).
-// Each call takes the AVX-512 build where the machine has it. The whole build uses
-// -ffp-contract=off, so every version rounds each operation alike and all give the same bits; the
-// skip tests decide alike (docs/performance.md).
+// The sum (fluid_pairs_body.hpp) is built three times on x86-64 with GCC: for x86-64-v4
+// (AVX-512), v3 (AVX2) and the baseline (SSE2). The AVX-512 build tests whether a group has a
+// candidate within reach by comparing all its lanes at once, as one mask (the same test with
+// AVX2's movemask measured no gain over the minimum, docs/performance.md). Each call takes the
+// best build the machine has. The whole build uses -ffp-contract=off, so every build rounds each
+// operation alike and all give the same bits; their skip tests decide alike (docs/performance.md).
 // (-DSLAMSPH_NO_PAIR_CLONES builds the baseline alone, to compare; so do other compilers.)
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) &&                             \
     !defined(SLAMSPH_NO_PAIR_CLONES)
-#define SLAMSPH_PAIR_BUILDS_AVX512 1
+#define SLAMSPH_PAIR_BUILDS_X86 1
 #include <immintrin.h>
 #endif
 
 namespace slamsph {
 namespace {
 
-namespace portable {
-#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
-#define SLAMSPH_PAIR_TARGETS __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define SLAMSPH_PAIR_TARGETS
-#endif
+namespace baseline {
 #include "slamsph/solver/fluid_pairs_body.hpp"
-#undef SLAMSPH_PAIR_TARGETS
-} // namespace portable
+} // namespace baseline
 
-#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
+#if defined(SLAMSPH_PAIR_BUILDS_X86)
+#pragma GCC push_options
+#pragma GCC target("arch=x86-64-v3")
+namespace avx2 {
+#include "slamsph/solver/fluid_pairs_body.hpp"
+} // namespace avx2
+#pragma GCC pop_options
+
 #pragma GCC push_options
 #pragma GCC target("arch=x86-64-v4")
 namespace avx512 {
-#define SLAMSPH_PAIR_TARGETS
 #define SLAMSPH_PAIR_AVX512 1
 #include "slamsph/solver/fluid_pairs_body.hpp"
 #undef SLAMSPH_PAIR_AVX512
-#undef SLAMSPH_PAIR_TARGETS
 } // namespace avx512
 #pragma GCC pop_options
-
-// Whether the machine runs x86-64-v4 code; SLAMSPH_PAIR_BUILD=portable in the environment says no
-// (to compare the builds' bits: tests/cli/determinism.sh).
-bool machine_has_avx512() {
-  static const bool has = [] {
-    const char* forced = std::getenv("SLAMSPH_PAIR_BUILD");
-    if (forced != nullptr && std::string_view(forced) == "portable") return false;
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("x86-64-v4") != 0;
-  }();
-  return has;
-}
 #endif
+
+enum class PairBuild { baseline, avx2, avx512 };
+
+// The best build this machine runs. SLAMSPH_PAIR_BUILD=avx2 or baseline in the environment caps it
+// (to compare the builds' bits: tests/cli/determinism.sh).
+PairBuild pair_build() {
+  static const PairBuild build = [] {
+#if defined(SLAMSPH_PAIR_BUILDS_X86)
+    const char* cap = std::getenv("SLAMSPH_PAIR_BUILD");
+    const std::string_view limit = cap != nullptr ? cap : "";
+    __builtin_cpu_init();
+    if (limit != "avx2" && limit != "baseline" && __builtin_cpu_supports("x86-64-v4"))
+      return PairBuild::avx512;
+    if (limit != "baseline" && __builtin_cpu_supports("x86-64-v3")) return PairBuild::avx2;
+#endif
+    return PairBuild::baseline;
+  }();
+  return build;
+}
 
 } // namespace
 
-bool pair_sum_uses_avx512() {
-#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
-  return machine_has_avx512();
-#else
-  return false;
-#endif
+const char* pair_sum_build() {
+  switch (pair_build()) {
+  case PairBuild::avx512:
+    return "avx512";
+  case PairBuild::avx2:
+    return "avx2";
+  case PairBuild::baseline:
+    break;
+  }
+  return "baseline";
 }
 
-#if defined(SLAMSPH_PAIR_BUILDS_AVX512)
-#define SLAMSPH_PAIR_DISPATCH(call) return machine_has_avx512() ? avx512::call : portable::call
+#if defined(SLAMSPH_PAIR_BUILDS_X86)
+#define SLAMSPH_PAIR_DISPATCH(call)                                                                \
+  switch (pair_build()) {                                                                          \
+  case PairBuild::avx512:                                                                          \
+    return avx512::call;                                                                           \
+  case PairBuild::avx2:                                                                            \
+    return avx2::call;                                                                             \
+  case PairBuild::baseline:                                                                        \
+    break;                                                                                         \
+  }                                                                                                \
+  return baseline::call
 #else
-#define SLAMSPH_PAIR_DISPATCH(call) return portable::call
+#define SLAMSPH_PAIR_DISPATCH(call) return baseline::call
 #endif
 
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,

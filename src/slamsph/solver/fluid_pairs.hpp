@@ -86,9 +86,9 @@ struct FluidPairAccumulators {
   std::size_t write_begin = 0, write_end = 0;
 };
 
-/// Whether the pair sums run their AVX-512 build on this machine (else the AVX2 or the baseline
-/// build): all give the same bits.
-bool pair_sum_uses_avx512();
+/// The build of the pair sums that runs on this machine: "avx512", "avx2" or "baseline" (all give
+/// the same bits).
+const char* pair_sum_build();
 
 /// What the caller knows of the candidates' phases: `any`, or `own_only` where every candidate in
 /// the ranges is of a's phase (a cell whose whole stencil holds one fluid). With own_only the sum

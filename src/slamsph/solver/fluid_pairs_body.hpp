@@ -1,8 +1,7 @@
 // The pair sum's body (included by fluid_pairs.cpp once per instruction-set build, inside a
 // namespace of its own; no include guard on purpose): the templates of the sum, and the four
 // entry points gather() and symmetric() in double and float. The includer defines
-// SLAMSPH_PAIR_TARGETS (attributes of the entry points) and, for the AVX-512 build,
-// SLAMSPH_PAIR_AVX512.
+// SLAMSPH_PAIR_AVX512 for the AVX-512 build.
 
 // Where a group's terms of the other particle b go (the symmetric form only).
 enum class Reactions { none, to_accumulators, to_lanes };
@@ -334,7 +333,6 @@ template <typename Real>
                                       candidate_phases, a, &accumulators);
 }
 
-SLAMSPH_PAIR_TARGETS
 FluidPairSums<2> gather(const FluidPairFields<2>& fields, const FluidPairConstants& constants,
                         const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
                         const CandidateRange* ranges, int range_count,
@@ -343,7 +341,6 @@ FluidPairSums<2> gather(const FluidPairFields<2>& fields, const FluidPairConstan
                             candidate_phases);
 }
 
-SLAMSPH_PAIR_TARGETS
 FluidPairSums<2> gather(const FluidPairFields<2, float>& fields,
                         const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                         const FluidPairParticle<2>& particle, const CandidateRange* ranges,
@@ -352,7 +349,6 @@ FluidPairSums<2> gather(const FluidPairFields<2, float>& fields,
                             candidate_phases);
 }
 
-SLAMSPH_PAIR_TARGETS
 void symmetric(const FluidPairFields<2>& fields, const FluidPairConstants& constants,
                const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, std::size_t a,
                const CandidateRange* ranges, int range_count,
@@ -362,7 +358,6 @@ void symmetric(const FluidPairFields<2>& fields, const FluidPairConstants& const
                                accumulators, candidate_phases);
 }
 
-SLAMSPH_PAIR_TARGETS
 void symmetric(const FluidPairFields<2, float>& fields, const FluidPairConstants& constants,
                const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, std::size_t a,
                const CandidateRange* ranges, int range_count,
