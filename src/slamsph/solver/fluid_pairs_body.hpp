@@ -283,8 +283,8 @@ template <typename Real, bool Symmetric, bool OwnPhaseOnly>
     const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
     const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, const CandidateRange* ranges,
     int range_count, std::size_t a, const FluidPairAccumulators<2, Real>* accumulators) {
-  // (direct calls, no lambda: a lambda would be a function of its own, compiled for the baseline
-  // instruction set rather than for each of the target clones that call it: 2.7x slower)
+  // (direct calls, no lambda: with the target clones this code once had, a lambda was a function
+  // of its own, compiled for the baseline instruction set rather than for each clone: 2.7x slower)
   if (fields.nu != nullptr) {
     if (constants.approaching_only)
       return fluid_pair_sum_of<2, Real, true, Symmetric, true, OwnPhaseOnly>(
@@ -313,40 +313,22 @@ fluid_pair_sum_switched(const FluidPairFields<2, Real>& fields, const FluidPairC
                                                           ranges, range_count, a, accumulators);
 }
 
-template <typename Real>
-[[gnu::always_inline]] inline FluidPairSums<2>
-sum_fluid_pairs_as(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-                   const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
-                   const CandidateRange* ranges, int range_count,
-                   CandidatePhases candidate_phases) {
-  return fluid_pair_sum_switched<Real, false>(fields, constants, kernel, particle, ranges,
-                                              range_count, candidate_phases);
-}
-
-template <typename Real>
-[[gnu::always_inline]] inline void add_fluid_pairs_symmetric_as(
-    const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-    const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle, std::size_t a,
-    const CandidateRange* ranges, int range_count,
-    const FluidPairAccumulators<2, Real>& accumulators, CandidatePhases candidate_phases) {
-  fluid_pair_sum_switched<Real, true>(fields, constants, kernel, particle, ranges, range_count,
-                                      candidate_phases, a, &accumulators);
-}
-
+// The entry points of this build, one per arithmetic type and form (out of line, so that each is
+// compiled for the build's instruction set).
 FluidPairSums<2> gather(const FluidPairFields<2>& fields, const FluidPairConstants& constants,
                         const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
                         const CandidateRange* ranges, int range_count,
                         CandidatePhases candidate_phases) {
-  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count,
-                            candidate_phases);
+  return fluid_pair_sum_switched<double, false>(fields, constants, kernel, particle, ranges,
+                                                range_count, candidate_phases);
 }
 
 FluidPairSums<2> gather(const FluidPairFields<2, float>& fields,
                         const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                         const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                         int range_count, CandidatePhases candidate_phases) {
-  return sum_fluid_pairs_as(fields, constants, kernel, particle, ranges, range_count,
-                            candidate_phases);
+  return fluid_pair_sum_switched<float, false>(fields, constants, kernel, particle, ranges,
+                                               range_count, candidate_phases);
 }
 
 void symmetric(const FluidPairFields<2>& fields, const FluidPairConstants& constants,
@@ -354,8 +336,8 @@ void symmetric(const FluidPairFields<2>& fields, const FluidPairConstants& const
                const CandidateRange* ranges, int range_count,
                const FluidPairAccumulators<2, double>& accumulators,
                CandidatePhases candidate_phases) {
-  add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
-                               accumulators, candidate_phases);
+  fluid_pair_sum_switched<double, true>(fields, constants, kernel, particle, ranges, range_count,
+                                        candidate_phases, a, &accumulators);
 }
 
 void symmetric(const FluidPairFields<2, float>& fields, const FluidPairConstants& constants,
@@ -363,6 +345,6 @@ void symmetric(const FluidPairFields<2, float>& fields, const FluidPairConstants
                const CandidateRange* ranges, int range_count,
                const FluidPairAccumulators<2, float>& accumulators,
                CandidatePhases candidate_phases) {
-  add_fluid_pairs_symmetric_as(fields, constants, kernel, particle, a, ranges, range_count,
-                               accumulators, candidate_phases);
+  fluid_pair_sum_switched<float, true>(fields, constants, kernel, particle, ranges, range_count,
+                                       candidate_phases, a, &accumulators);
 }
