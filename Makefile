@@ -72,6 +72,7 @@ demo: build demo-deps
 bench: build
 	./$(BUILD_DIR)/bench/bench_plate_drop
 	./$(BUILD_DIR)/bench/bench_dambreak
+	./$(BUILD_DIR)/bench/bench_pair_groups
 
 clean:
 	rm -rf $(BUILD_DIR) build-sanitize build-fuzz
