@@ -2,7 +2,8 @@
 // loop (AVX2+FMA where the CPU has it, and the SSE2 baseline that the default build targets), and
 // the copy bandwidth of a large array, each on 1 and on all threads; and, where the CPU has
 // AVX-512, the throughput and the latency of an 8-lane multiply, division and square root (the
-// pair sum's instructions), on 1 thread. Median of 5; figures only.
+// pair sum's instructions), and the throughput of one pair group's mix of them, on 1 thread.
+// Median of 5; figures only.
 #include <immintrin.h>
 #include <omp.h>
 
@@ -96,6 +97,58 @@ double nanoseconds_per_instruction(Instruction instruction) {
   return seconds * 1e9 / (static_cast<double>(n) * Chains);
 }
 
+// The instruction mix of one evaluated group of the pair sum's AVX-512 loop (docs/
+// performance.md): 1 square root, 1 division, 20 multiplies and 16 adds per group, and with
+// Permutes the 4 two-source permutes that split (x, y) pairs into lanes; each instruction in a
+// stream of its own (4 groups per iteration, every stream independent of the others), so that
+// only the instructions' throughput, and the pipes they share, limit it.
+template <int Permutes>
+__attribute__((target("avx512f"))) double avx512_pair_mix(long n) {
+  __m512d roots[4], quotients[4], products[8], sums[8], shuffled[4];
+  for (int i = 0; i < 4; ++i) {
+    roots[i] = quotients[i] = shuffled[i] = _mm512_set1_pd(1.0 + 1e-3 * i);
+  }
+  for (int i = 0; i < 8; ++i)
+    products[i] = sums[i] = _mm512_set1_pd(1.0 + 1e-3 * i);
+  const __m512d factor = _mm512_set1_pd(0.9999999), numerator = _mm512_set1_pd(1.0000001);
+  const __m512d increment = _mm512_set1_pd(1e-12);
+  const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
+  for (long k = 0; k < n; ++k) {
+#pragma GCC unroll 4
+    for (int i = 0; i < 4; ++i) {
+      roots[i] = _mm512_maskz_sqrt_pd(0xff, roots[i]); // (the unmasked form warns in GCC 12)
+      quotients[i] = _mm512_div_pd(numerator, quotients[i]);
+    }
+#pragma GCC unroll 80
+    for (int i = 0; i < 4 * 20; ++i)
+      products[i % 8] = _mm512_mul_pd(products[i % 8], factor);
+#pragma GCC unroll 64
+    for (int i = 0; i < 4 * 16; ++i)
+      sums[i % 8] = _mm512_add_pd(sums[i % 8], increment);
+#pragma GCC unroll 16
+    for (int i = 0; i < 4 * Permutes; ++i)
+      shuffled[i % 4] = _mm512_permutex2var_pd(shuffled[i % 4], even, factor);
+  }
+  __m512d total = _mm512_setzero_pd();
+  for (int i = 0; i < 4; ++i)
+    total = _mm512_add_pd(total, _mm512_add_pd(_mm512_add_pd(roots[i], quotients[i]), shuffled[i]));
+  for (int i = 0; i < 8; ++i)
+    total = _mm512_add_pd(total, _mm512_add_pd(products[i], sums[i]));
+  double lanes[8];
+  _mm512_storeu_pd(lanes, total);
+  return lanes[0];
+}
+
+// ns per group of the mix above, on 1 thread
+template <int Permutes>
+double nanoseconds_per_pair_group() {
+  const long n = iterations / 16;
+  double sum = 0;
+  const double seconds = median_seconds([&] { sum += avx512_pair_mix<Permutes>(n); });
+  if (sum == 42.0) std::printf(" "); // keeps the loops from being optimised away
+  return seconds * 1e9 / (4.0 * static_cast<double>(n));
+}
+
 double flops_per_second(int threads, bool avx2) {
   std::vector<double> sums(static_cast<std::size_t>(threads));
   const double seconds = median_seconds([&] {
@@ -150,6 +203,11 @@ int main() {
                   time(Instruction::square_root));
       std::fflush(stdout);
     }
+    std::printf(
+        "{\"threads\": 1, \"avx512_pair_group_mix_ns\": \"1 sqrt, 1 div, 20 mul, 16 add per "
+        "group\", \"arithmetic\": %.3f, \"with_4_permutes\": %.3f}\n",
+        nanoseconds_per_pair_group<0>(), nanoseconds_per_pair_group<4>());
+    std::fflush(stdout);
   }
   return 0;
 }
