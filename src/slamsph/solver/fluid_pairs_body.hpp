@@ -8,6 +8,22 @@ enum class Reactions { none, to_accumulators, to_lanes };
 template <Reactions where>
 using ReactionsTo = std::integral_constant<Reactions, where>;
 
+// Tables of lane weights for a range's last, partial group: `from` is 0 in its first `lanes`
+// entries and 1 after, `to` 1 and then 0. The `lanes` entries from (lanes - k) are then the
+// weights of lane >= k and of lane < k.
+template <typename Real>
+struct lane_weight_tables {
+  static constexpr int lanes = pair_lanes_of<Real>;
+  static constexpr std::array<Real, 2 * lanes> make(Real before, Real after) {
+    std::array<Real, 2 * lanes> table{};
+    for (int i = 0; i < 2 * lanes; ++i)
+      table[static_cast<std::size_t>(i)] = i < lanes ? before : after;
+    return table;
+  }
+  alignas(64) static constexpr std::array<Real, 2 * lanes> from = make(Real(0), Real(1));
+  alignas(64) static constexpr std::array<Real, 2 * lanes> to = make(Real(1), Real(0));
+};
+
 // The pair sum of particle a. Gather form (Symmetric false): a's terms (paper eqs. 1, 3-8) over
 // every candidate, returned. Symmetric form (docs/method.md C26): every candidate has an index
 // above a, and b's terms, equal and opposite, are added to `accumulators` with a's. OwnPhaseOnly:
@@ -218,6 +234,11 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
       const int lane_first = static_cast<int>(first - group);
       const int lane_end = static_cast<int>(end - group);
       if (!any_near(group, lane_first, lane_end)) continue;
+      // the lanes' weights, 1 in [lane_first, lane_end) and 0 outside, as two windows of
+      // constant tables (computed in the loop from the lane index, GCC built the loop with
+      // half-width vectors: docs/performance.md)
+      const Real* from_weight = lane_weight_tables<Real>::from.data() + (lanes - lane_first);
+      const Real* to_weight = lane_weight_tables<Real>::to.data() + (lanes - lane_end);
       // In the symmetric form b's terms are added in place where no other thread may be
       // writing to the group (the padding lanes add exactly zero), else lane by lane.
       if (!Symmetric ||
@@ -225,13 +246,12 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
 #pragma omp simd
         for (int lane = 0; lane < lanes; ++lane)
           add_pair(lane, group + static_cast<std::size_t>(lane),
-                   ((lane >= lane_first) & (lane < lane_end)) ? Real(1) : Real(0), InPlace{});
+                   from_weight[lane] * to_weight[lane], InPlace{});
       } else if constexpr (Symmetric) {
 #pragma omp simd
         for (int lane = 0; lane < lanes; ++lane)
           add_pair(lane, group + static_cast<std::size_t>(lane),
-                   ((lane >= lane_first) & (lane < lane_end)) ? Real(1) : Real(0),
-                   ReactionsTo<Reactions::to_lanes>{});
+                   from_weight[lane] * to_weight[lane], ReactionsTo<Reactions::to_lanes>{});
         for (int lane = lane_first; lane < lane_end; ++lane) {
           const std::size_t b = group + static_cast<std::size_t>(lane);
           reaction_density_rate[b] += reaction_density_rate_lanes[lane];
