@@ -36,7 +36,8 @@ struct Cloud {
   std::vector<CandidateRange> ranges;
 };
 
-// n candidates uniformly in a disc of radius_factor * 2h around a, or beyond it
+// n candidates uniformly in the annulus from inner_factor * 2h to outer_factor * 2h around a (at
+// (1, 1)), taken in ranges of range_length
 Cloud random_cloud(int n, double inner_factor, double outer_factor, int range_length) {
   Cloud cloud;
   std::mt19937 generator(7);
