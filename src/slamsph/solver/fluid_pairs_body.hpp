@@ -12,7 +12,7 @@ using ReactionsTo = std::integral_constant<Reactions, where>;
 // entries and 1 after, `to` 1 and then 0. The `lanes` entries from (lanes - k) are then the
 // weights of lane >= k and of lane < k.
 template <typename Real>
-struct lane_weight_tables {
+struct LaneWeightTables {
   static constexpr int lanes = pair_lanes_of<Real>;
   static constexpr std::array<Real, 2 * lanes> make(Real before, Real after) {
     std::array<Real, 2 * lanes> table{};
@@ -237,8 +237,8 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
       // the lanes' weights, 1 in [lane_first, lane_end) and 0 outside, as two windows of
       // constant tables (computed in the loop from the lane index, GCC built the loop with
       // half-width vectors: docs/performance.md)
-      const Real* from_weight = lane_weight_tables<Real>::from.data() + (lanes - lane_first);
-      const Real* to_weight = lane_weight_tables<Real>::to.data() + (lanes - lane_end);
+      const Real* from_weight = LaneWeightTables<Real>::from.data() + (lanes - lane_first);
+      const Real* to_weight = LaneWeightTables<Real>::to.data() + (lanes - lane_end);
       // In the symmetric form b's terms are added in place where no other thread may be
       // writing to the group (the padding lanes add exactly zero), else lane by lane.
       if (!Symmetric ||
