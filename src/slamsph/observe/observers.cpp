@@ -3,6 +3,8 @@
 #include "slamsph/neighbors/cell_grid.hpp"
 #include "slamsph/physics/kernel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +12,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
 namespace slamsph {
 
@@ -68,12 +71,26 @@ FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity) {
   }
   std::map<long, double> column_top;
   std::size_t air_count = 0;
+  // Each particle's internal energy and the air's gauge pressures (a pow each) block by block on
+  // every thread; then the sums particle by particle in index order, whatever the threads.
+  constexpr std::size_t block = 16384;
+  std::vector<double> internal_energy(block), air_pressure(block);
   for (std::size_t a = 0; a < f.size(); ++a) {
+    const std::size_t in_block = a % block;
+    if (in_block == 0) {
+      const std::size_t block_end = std::min(f.size(), a + block);
+#pragma omp parallel for schedule(static)
+      for (std::size_t b = a; b < block_end; ++b) {
+        const PhaseConstants& phase = scene.phase_of(f.phase[b]);
+        internal_energy[b - a] = tait_internal_energy(phase, f.density[b]);
+        air_pressure[b - a] = f.phase[b] == Phase::air ? tait_pressure(phase, f.density[b]) : 0.0;
+      }
+    }
     const PhaseConstants& phase = scene.phase_of(f.phase[a]);
     const double speed2 = dot(f.velocity[a], f.velocity[a]);
     const double kinetic = 0.5 * phase.particle_mass * speed2;
     r.potential_fluid -= phase.particle_mass * dot(gravity, f.position[a]);
-    r.internal_fluid += phase.particle_mass * tait_internal_energy(phase, f.density[a]);
+    r.internal_fluid += phase.particle_mass * internal_energy[in_block];
     if (f.phase[a] == Phase::water) {
       r.kinetic_water += kinetic;
       r.max_water_speed = std::max(r.max_water_speed, std::sqrt(speed2));
@@ -92,7 +109,7 @@ FluidReading read_fluid(const Scene<2>& scene, double dp, const Vec2& gravity) {
       }
     } else {
       r.kinetic_air += kinetic;
-      r.mean_air_gauge_pressure += tait_pressure(phase, f.density[a]);
+      r.mean_air_gauge_pressure += air_pressure[in_block];
       ++air_count;
     }
     const Vec2& x = f.position[a];
@@ -153,13 +170,15 @@ public:
     if (grid_.sort(positions_, order_) != positions_.size())
       throw std::logic_error("a fluid particle lies outside its own bounding box");
   }
-  // visit(b) for every fluid particle b with |x_b - x| <= radius (radius <= the cell edge)
+  // visit(b) for the fluid particles b with |x_b - x| <= radius (radius <= the cell edge), in
+  // the grid's order, until a visit returns true (the answer is known: the rest are not visited)
   template <class Visit>
-  void for_each_within(const Vec2& x, double radius, Visit&& visit) const {
+  void for_each_within_until(const Vec2& x, double radius, Visit&& visit) const {
+    bool done = false;
     grid_.for_each_neighbour_range(x, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t k = begin; k < end; ++k) {
+      for (std::uint32_t k = begin; k < end && !done; ++k) {
         const std::size_t b = order_[k];
-        if (norm(positions_[b] - x) <= radius) visit(b);
+        if (norm(positions_[b] - x) <= radius) done = visit(b);
       }
     });
   }
@@ -184,8 +203,9 @@ WaterFront read_water_front(const Scene<2>& scene, double bulk_distance, double 
   for (std::size_t a = 0; a < f.size(); ++a) {
     if (f.phase[a] != Phase::water) continue;
     bool in_bulk = false;
-    bins.for_each_within(f.position[a], bulk_distance, [&](std::size_t b) {
-      in_bulk = in_bulk || (b != a && f.phase[b] == Phase::water);
+    bins.for_each_within_until(f.position[a], bulk_distance, [&](std::size_t b) {
+      in_bulk = b != a && f.phase[b] == Phase::water;
+      return in_bulk;
     });
     if (!in_bulk) continue;
     const Vec2& x = f.position[a];
@@ -202,9 +222,11 @@ PhaseMixing read_phase_mixing(const Scene<2>& scene, double radius) {
 #pragma omp parallel for schedule(static) reduction(+ : air_in_water, water_in_air)
   for (std::size_t a = 0; a < f.size(); ++a) {
     std::size_t same = 0, other = 0;
-    bins.for_each_within(f.position[a], radius, [&](std::size_t b) {
-      if (b == a) return;
+    // (one neighbour of a's own phase decides: a is not counted)
+    bins.for_each_within_until(f.position[a], radius, [&](std::size_t b) {
+      if (b == a) return false;
       (f.phase[b] == f.phase[a] ? same : other) += 1;
+      return same > 0;
     });
     if (same > 0 || other < 3) continue;
     (f.phase[a] == Phase::air ? air_in_water : water_in_air) += 1;
@@ -246,13 +268,32 @@ void EventTracker::observe_touchdown_air(double speed, const Vec2& location) {
 }
 
 AirSpeedReading read_max_air_speed(const Scene<2>& scene) {
-  AirSpeedReading reading;
+  // Each thread's share of the particles in index order, then the shares in order: the fastest
+  // air particle of lowest index, whatever the threads (the run reads this at every step in
+  // which the plate is faster than ever, so in most of its fall).
   const auto& f = scene.fluid;
-  for (std::size_t a = 0; a < f.size(); ++a) {
-    if (f.phase[a] != Phase::air) continue;
-    const double speed = norm(f.velocity[a]);
-    if (speed > reading.speed) reading.speed = speed, reading.location = f.position[a];
+  const std::size_t n = f.size();
+  const auto shares = static_cast<std::size_t>(omp_get_max_threads());
+  std::vector<double> share_speed(shares, 0.0);
+  std::vector<std::size_t> share_fastest(shares, n);
+#pragma omp parallel num_threads(static_cast <int>(shares))
+  {
+    const auto share = static_cast<std::size_t>(omp_get_thread_num());
+    const auto share_count = static_cast<std::size_t>(omp_get_num_threads());
+    double speed_max = 0.0;
+    std::size_t fastest = n;
+    for (std::size_t a = n * share / share_count; a < n * (share + 1) / share_count; ++a) {
+      if (f.phase[a] != Phase::air) continue;
+      const double speed = norm(f.velocity[a]);
+      if (speed > speed_max) speed_max = speed, fastest = a;
+    }
+    share_speed[share] = speed_max;
+    share_fastest[share] = fastest;
   }
+  AirSpeedReading reading;
+  for (std::size_t share = 0; share < shares; ++share)
+    if (share_speed[share] > reading.speed)
+      reading.speed = share_speed[share], reading.location = f.position[share_fastest[share]];
   return reading;
 }
 
