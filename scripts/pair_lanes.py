@@ -48,6 +48,7 @@ def groups_per_particle(positions, support, width, height, lanes, every):
     cell_of = np.searchsorted(begins, np.arange(len(sorted_positions)), side="right") - 1
     totals = dict(candidates=0, neighbours=0, all_groups=0, groups_by_window=0, groups=0, merged=0,
                   particles=0, paired=0, paired_particles=0)
+
     def walk(a, counted):
         """The masks of near lanes of a's groups, in the loop's order (and its counts)."""
         x_a = sorted_positions[a]

@@ -273,10 +273,11 @@ AirSpeedReading read_max_air_speed(const Scene<2>& scene) {
   // which the plate is faster than ever, so in most of its fall).
   const auto& f = scene.fluid;
   const std::size_t n = f.size();
-  const auto shares = static_cast<std::size_t>(omp_get_max_threads());
+  const int team_size = omp_get_max_threads();
+  const auto shares = static_cast<std::size_t>(team_size);
   std::vector<double> share_speed(shares, 0.0);
   std::vector<std::size_t> share_fastest(shares, n);
-#pragma omp parallel num_threads(static_cast <int>(shares))
+#pragma omp parallel num_threads(team_size)
   {
     const auto share = static_cast<std::size_t>(omp_get_thread_num());
     const auto share_count = static_cast<std::size_t>(omp_get_num_threads());
