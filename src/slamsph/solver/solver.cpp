@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <optional>
 
 namespace slamsph {
@@ -17,10 +19,22 @@ namespace {
 // are), else any.
 CandidatePhases phases_of_candidates(const std::vector<Phase>& phase, Phase own,
                                      const CandidateRange* ranges, int range_count) {
-  unsigned other = 0; // nonzero once a candidate of another phase is seen (no branch per candidate)
-  for (int range = 0; range < range_count; ++range)
-    for (std::uint32_t b = ranges[range].begin; b < ranges[range].end; ++b)
-      other |= static_cast<unsigned>(phase[b] != own);
+  static_assert(sizeof(Phase) == 1, "eight phases to a 64-bit word");
+  // nonzero once a candidate of another phase is seen (no branch per candidate): eight phases
+  // at a time against eight copies of `own`, then the range's last ones one by one
+  const std::uint64_t own_byte = static_cast<std::uint8_t>(own);
+  const std::uint64_t own_eight = own_byte * 0x0101010101010101ull;
+  std::uint64_t other = 0;
+  for (int range = 0; range < range_count; ++range) {
+    std::uint32_t b = ranges[range].begin;
+    for (; b + 8 <= ranges[range].end; b += 8) {
+      std::uint64_t eight;
+      std::memcpy(&eight, phase.data() + b, sizeof eight);
+      other |= eight ^ own_eight;
+    }
+    for (; b < ranges[range].end; ++b)
+      other |= static_cast<std::uint8_t>(phase[b]) ^ own_byte;
+  }
   return other == 0 ? CandidatePhases::own_only : CandidatePhases::any;
 }
 
