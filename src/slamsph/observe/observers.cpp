@@ -3,8 +3,6 @@
 #include "slamsph/neighbors/cell_grid.hpp"
 #include "slamsph/physics/kernel.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -267,34 +265,36 @@ void EventTracker::observe_touchdown_air(double speed, const Vec2& location) {
   touchdown_max_air_location = location;
 }
 
+namespace {
+
+// The fastest particle seen so far and its index: of two as fast, the one of lower index.
+struct Fastest {
+  double speed = 0.0;
+  std::size_t index = std::numeric_limits<std::size_t>::max(); // none yet
+  void merge(const Fastest& other) {
+    if (other.speed > speed || (other.speed == speed && other.index < index)) *this = other;
+  }
+};
+
+} // namespace
+
+#pragma omp declare reduction(fastest:Fastest : omp_out.merge(omp_in))
+
 AirSpeedReading read_max_air_speed(const Scene<2>& scene) {
-  // Each thread's share of the particles in index order, then the shares in order: the fastest
-  // air particle of lowest index, whatever the threads (the run reads this at every step in
-  // which the plate is faster than ever, so in most of its fall).
+  // On every thread: the fastest air particle of lowest index, as the serial loop found it,
+  // whatever the threads (the run reads this at every step in which the plate is faster than
+  // ever, so in most of its fall).
   const auto& f = scene.fluid;
-  const std::size_t n = f.size();
-  const int team_size = omp_get_max_threads();
-  const auto shares = static_cast<std::size_t>(team_size);
-  std::vector<double> share_speed(shares, 0.0);
-  std::vector<std::size_t> share_fastest(shares, n);
-#pragma omp parallel num_threads(team_size)
-  {
-    const auto share = static_cast<std::size_t>(omp_get_thread_num());
-    const auto share_count = static_cast<std::size_t>(omp_get_num_threads());
-    double speed_max = 0.0;
-    std::size_t fastest = n;
-    for (std::size_t a = n * share / share_count; a < n * (share + 1) / share_count; ++a) {
-      if (f.phase[a] != Phase::air) continue;
-      const double speed = norm(f.velocity[a]);
-      if (speed > speed_max) speed_max = speed, fastest = a;
-    }
-    share_speed[share] = speed_max;
-    share_fastest[share] = fastest;
+  Fastest fastest;
+#pragma omp parallel for schedule(static) reduction(fastest : fastest)
+  for (std::size_t a = 0; a < f.size(); ++a) {
+    if (f.phase[a] != Phase::air) continue;
+    const double speed = norm(f.velocity[a]);
+    if (speed > fastest.speed) fastest.speed = speed, fastest.index = a;
   }
   AirSpeedReading reading;
-  for (std::size_t share = 0; share < shares; ++share)
-    if (share_speed[share] > reading.speed)
-      reading.speed = share_speed[share], reading.location = f.position[share_fastest[share]];
+  if (fastest.index < f.size())
+    reading.speed = fastest.speed, reading.location = f.position[fastest.index];
   return reading;
 }
 
