@@ -168,10 +168,12 @@ inline MovedBlocks moved_blocks(const std::vector<std::uint32_t>& order) {
   for (std::size_t block = 0; block < moved.block_count; ++block) {
     const std::size_t begin = block * permutation_block;
     const std::size_t end = std::min(n, begin + permutation_block);
-    bool any = false;
+    // nonzero where some order[i] != i: the whole block with no branch, which GCC vectorises
+    // (`any = any || order[i] != i` took a branch per particle, and most blocks do not move)
+    std::uint32_t differs = 0;
     for (std::size_t i = begin; i < end; ++i)
-      any = any || order[i] != i;
-    is_moved[block] = any ? 1 : 0;
+      differs |= order[i] ^ static_cast<std::uint32_t>(i);
+    is_moved[block] = differs != 0 ? 1 : 0;
   }
   for (std::size_t block = 0; block < moved.block_count; ++block)
     if (is_moved[block]) moved.blocks.push_back(static_cast<std::uint32_t>(block));

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <omp.h>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -82,5 +83,27 @@ private:
   std::size_t count_;
   std::unique_ptr<Run[]> runs_;
 };
+
+/// body(begin, end, thread) over the particles [0, n) in chunks of `chunk`, on every thread of
+/// the team: each thread first the chunks of its own share of the particles (the share that
+/// schedule(static) gives it), then chunks from the back of another's. For a pass whose results
+/// do not depend on which thread does which chunk. On this 2-vCPU machine one thread often ran a
+/// memory-bound pass over its half 2-3 times slower than the other (the profile's per-thread
+/// samples, in water alone), and the other then waited at the pass's end.
+template <class Body>
+void for_each_chunk_of_particles(std::size_t n, std::size_t chunk, Body&& body) {
+  const int team = omp_get_max_threads();
+  ChunkRuns runs =
+      ChunkRuns::by_particle_share((n + chunk - 1) / chunk, n, static_cast<std::size_t>(team),
+                                   [chunk](std::size_t j) { return j * chunk; });
+#pragma omp parallel num_threads(team)
+  {
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    while (const std::optional<std::size_t> next = runs.next(thread)) {
+      const std::size_t begin = *next * chunk;
+      body(begin, begin + chunk < n ? begin + chunk : n, thread);
+    }
+  }
+}
 
 } // namespace slamsph

@@ -15,6 +15,10 @@ namespace slamsph {
 
 namespace {
 
+// The chunk of the per-particle passes shared out among the threads (for_each_chunk_of_particles):
+// about 100 chunks at the bench's 195 k particles
+constexpr std::size_t particle_chunk = 2048;
+
 // own_only where every candidate in the ranges has the phase `own` (of the cell whose stencil they
 // are), else any.
 CandidatePhases phases_of_candidates(const std::vector<Phase>& phase, Phase own,
@@ -185,12 +189,14 @@ void Solver<Dim>::drift_half(double dt) {
   auto& f = scene_.fluid;
   const std::size_t n = f.size();
   const double half = 0.5 * dt;
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
-    f.position[a] += half * f.velocity[a];
-    f.density_mid[a] = f.density[a] + half * f.density_rate[a];
-    f.velocity_predicted[a] = f.velocity[a] + half * f.acceleration[a];
-  }
+  const auto drift_chunk = [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t a = begin; a < end; ++a) {
+      f.position[a] += half * f.velocity[a];
+      f.density_mid[a] = f.density[a] + half * f.density_rate[a];
+      f.velocity_predicted[a] = f.velocity[a] + half * f.acceleration[a];
+    }
+  };
+  for_each_chunk_of_particles(n, particle_chunk, drift_chunk);
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     auto& body = scene_.bodies[b];
     if (body.held) {
@@ -255,8 +261,10 @@ void Solver<Dim>::compute_pressure() {
   std::array<double, phase_count> nu_per_alpha_of{};
   for (int p = 0; p < phase_count; ++p)
     nu_per_alpha_of[static_cast<std::size_t>(p)] = phase_nu_per_alpha(p);
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  // In shared chunks: an air particle's pressure costs a pow call and a water particle's four
+  // multiplications, and the air lies above the water, so in the shares of schedule(static) the
+  // thread of the higher indices had most of the work (in the P45 bench, 0.106 s against 0.031 s)
+  const auto set_fields_of = [&](std::size_t a) {
     f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
     const double inverse_density = 1.0 / f.density_mid[a];
     if (!single_precision) {
@@ -264,7 +272,7 @@ void Solver<Dim>::compute_pressure() {
       if (nu_per_particle)
         nu_[a] = alpha_of(a) * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
       phase_index_[a] = static_cast<double>(f.phase[a]);
-      continue;
+      return;
     }
     for (int d = 0; d < Dim; ++d)
       single.velocity[a][static_cast<std::size_t>(d)] =
@@ -276,7 +284,12 @@ void Solver<Dim>::compute_pressure() {
       single.nu[a] = static_cast<float>(alpha_of(a)) *
                      static_cast<float>(nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])]);
     single.phase_index[a] = static_cast<float>(f.phase[a]);
-  }
+  };
+  const auto set_fields_of_chunk = [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t a = begin; a < end; ++a)
+      set_fields_of(a);
+  };
+  for_each_chunk_of_particles(n, particle_chunk, set_fields_of_chunk);
 }
 
 // Step 2: F^{n+1/2} and D^{n+1/2} of every fluid particle, gathered over its neighbours
@@ -679,6 +692,34 @@ template <int Dim>
   return StateFault::none;
 }
 
+template <int Dim>
+bool Solver<Dim>::any_state_fault(std::size_t begin, std::size_t end) const {
+  const auto& f = scene_.fluid;
+  static_assert(phase_count == 2, "the rest density selected between two phases");
+  const double water_rest_density = scene_.phase_of(Phase::water).rest_density;
+  const double air_rest_density = scene_.phase_of(Phase::air).rest_density;
+  const Vec<Dim> lower = fluid_grid_.lower(), upper = fluid_grid_.upper();
+  constexpr double largest = std::numeric_limits<double>::max();
+  const double* density = f.density.data();
+  const double* velocity = f.velocity.data()->c.data();
+  const double* position = f.position.data()->c.data();
+  unsigned faulty = 0;
+  for (std::size_t a = begin; a < end; ++a) {
+    // state_fault's tests, each 1 where it fails: !(|x| <= largest) is 1 for a NaN and an
+    // infinity (not finite), as !(x >= lower) is for a NaN
+    unsigned fails = !(std::abs(density[a]) <= largest);
+    for (std::size_t d = 0; d < Dim; ++d) {
+      const double x = position[Dim * a + d];
+      fails |= !(std::abs(velocity[Dim * a + d]) <= largest);
+      fails |= !(x >= lower[static_cast<int>(d)]) | !(x < upper[static_cast<int>(d)]);
+    }
+    const double rest_density = f.phase[a] == Phase::water ? water_rest_density : air_rest_density;
+    fails |= !(density[a] >= 0.5 * rest_density) | !(density[a] <= 2.0 * rest_density);
+    faulty |= fails;
+  }
+  return faulty != 0;
+}
+
 // Step 3: v^{n+1} = v^n + dt F; x^{n+1} = x^{n+1/2} + dt/2 v^{n+1};
 // rho^{n+1} = rho^n (2 + eps)/(2 - eps), eps = dt D / rho^{n+1/2}
 template <int Dim>
@@ -689,16 +730,27 @@ StateFaults Solver<Dim>::kick_and_drift(double dt) {
   const double damping = velocity_damping(dt);
   const bool switched = settings_.viscosity_switch;
   // With the kick, the checks of check_state on the new state, in the same pass
+  // (each thread's lowest offenders, then the lowest of all: the same for any threads)
+  std::vector<StateFaults> faults_of_thread(static_cast<std::size_t>(omp_get_max_threads()),
+                                            StateFaults::none(n));
+  const auto kick_and_drift_chunk = [&](std::size_t begin, std::size_t end, std::size_t thread) {
+    for (std::size_t a = begin; a < end; ++a) {
+      f.velocity[a] = kicked_velocity(a, dt, damping);
+      f.position[a] += half * f.velocity[a];
+      const double eps = dt * f.density_rate[a] / f.density_mid[a];
+      f.density[a] *= (2.0 + eps) / (2.0 - eps);
+    }
+    if (switched) // (alpha's update reads nothing that the kick writes)
+      for (std::size_t a = begin; a < end; ++a)
+        f.alpha[a] = switched_alpha(a, dt);
+    if (any_state_fault(begin, end)) // then which, and the lowest of each kind
+      for (std::size_t a = begin; a < end; ++a)
+        faults_of_thread[thread].offer(state_fault(a), a);
+  };
+  for_each_chunk_of_particles(n, particle_chunk, kick_and_drift_chunk);
   StateFaults faults = StateFaults::none(n);
-#pragma omp parallel for schedule(static) reduction(lowest : faults)
-  for (std::size_t a = 0; a < n; ++a) {
-    f.velocity[a] = kicked_velocity(a, dt, damping);
-    f.position[a] += half * f.velocity[a];
-    const double eps = dt * f.density_rate[a] / f.density_mid[a];
-    f.density[a] *= (2.0 + eps) / (2.0 - eps);
-    if (switched) f.alpha[a] = switched_alpha(a, dt);
-    faults.offer(state_fault(a), a);
-  }
+  for (const StateFaults& thread_faults : faults_of_thread)
+    faults.merge(thread_faults);
   // the work of every fluid-solid force over the step, times dt below: the fluid side's power,
   // summed with the forces (compute_fluid_rates), and the bodies' power
   double work = 0.0;
