@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <thread>
 #include <vector>
@@ -76,4 +77,33 @@ TEST(ChunkRuns, RunsByParticleShareStartWhereTheStaticSharesStart) {
     taken.push_back(*chunk);
   // thread 0's run is the chunks that start before particle 25; then run 1 from its back
   EXPECT_EQ(taken, (std::vector<std::size_t>{0, 1, 2, 4, 3}));
+}
+
+// for_each_chunk_of_particles, the per-particle passes' sharing out: every particle in exactly one
+// call, each call one chunk [begin, end) of whole chunks (the last one short), for any number of
+// threads and of particles, none at all included.
+TEST(ForEachChunkOfParticles, EveryParticleIsInExactlyOneChunkWhateverTheThreads) {
+  constexpr std::size_t chunk = 16;
+  const int threads_before = omp_get_max_threads();
+  for (const int threads : {1, 2, 3})
+    for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{15}, std::size_t{16},
+                                std::size_t{17}, std::size_t{1000}}) {
+      omp_set_num_threads(threads);
+      std::vector<int> times_visited(n, 0);
+      std::atomic<int> broken_chunks{0}, unknown_threads{0};
+      for_each_chunk_of_particles(
+          n, chunk, [&](std::size_t begin, std::size_t end, std::size_t thread) {
+            if (begin % chunk != 0 || end <= begin || end != std::min(n, begin + chunk))
+              ++broken_chunks;
+            if (thread >= static_cast<std::size_t>(threads)) ++unknown_threads;
+            for (std::size_t a = begin; a < end; ++a) // (the calls' particles are disjoint)
+              ++times_visited[a];
+          });
+      EXPECT_TRUE(
+          std::all_of(times_visited.begin(), times_visited.end(), [](int k) { return k == 1; }))
+          << threads << " threads, " << n << " particles";
+      EXPECT_EQ(broken_chunks.load(), 0) << threads << " threads, " << n << " particles";
+      EXPECT_EQ(unknown_threads.load(), 0) << threads << " threads, " << n << " particles";
+    }
+  omp_set_num_threads(threads_before);
 }
