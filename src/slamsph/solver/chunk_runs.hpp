@@ -87,9 +87,9 @@ private:
 /// body(begin, end, thread) over the particles [0, n) in chunks of `chunk`, on every thread of
 /// the team: each thread first the chunks of its own share of the particles (the share that
 /// schedule(static) gives it), then chunks from the back of another's. For a pass whose results
-/// do not depend on which thread does which chunk. On this 2-vCPU machine one thread often ran a
-/// memory-bound pass over its half 2-3 times slower than the other (the profile's per-thread
-/// samples, in water alone), and the other then waited at the pass's end.
+/// do not depend on which thread does which chunk. (On the shared 2-vCPU development machine one
+/// thread was seen to run a memory-bound pass over its half 2-3 times slower than the other, in
+/// water alone, and the other then waited at the pass's end: docs/performance.md.)
 template <class Body>
 void for_each_chunk_of_particles(std::size_t n, std::size_t chunk, Body&& body) {
   const int team = omp_get_max_threads();

@@ -142,8 +142,8 @@ private:
   void compute_solid_reactions();
   void compute_body_accelerations();
   StateFault state_fault(std::size_t a) const;
-  /// Whether state_fault(a) is not none for some a in [begin, end): the same tests with no
-  /// branch, so that state_fault runs only in a range that has a fault.
+  /// Whether state_fault(a) is not none for some a in [begin, end): the same tests without its
+  /// early returns, so that state_fault runs only in a range that has a fault.
   bool any_state_fault(std::size_t begin, std::size_t end) const;
   StateFaults find_state_faults() const;
   /// Step 3, with the checks of the new state in the same pass.
