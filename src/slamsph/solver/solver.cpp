@@ -711,10 +711,12 @@ bool Solver<Dim>::any_state_fault(std::size_t begin, std::size_t end) const {
     for (std::size_t d = 0; d < Dim; ++d) {
       const double x = position[Dim * a + d];
       fails |= !(std::abs(velocity[Dim * a + d]) <= largest);
-      fails |= !(x >= lower[static_cast<int>(d)]) | !(x < upper[static_cast<int>(d)]);
+      fails |= !(x >= lower[static_cast<int>(d)]);
+      fails |= !(x < upper[static_cast<int>(d)]);
     }
     const double rest_density = f.phase[a] == Phase::water ? water_rest_density : air_rest_density;
-    fails |= !(density[a] >= 0.5 * rest_density) | !(density[a] <= 2.0 * rest_density);
+    fails |= !(density[a] >= 0.5 * rest_density);
+    fails |= !(density[a] <= 2.0 * rest_density);
     faulty |= fails;
   }
   return faulty != 0;
