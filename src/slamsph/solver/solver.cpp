@@ -264,30 +264,28 @@ void Solver<Dim>::compute_pressure() {
   // In shared chunks: an air particle's pressure costs a pow call and a water particle's four
   // multiplications, and the air lies above the water, so in the shares of schedule(static) the
   // thread of the higher indices had most of the work (in the P45 bench, 0.106 s against 0.031 s)
-  const auto set_fields_of = [&](std::size_t a) {
-    f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
-    const double inverse_density = 1.0 / f.density_mid[a];
-    if (!single_precision) {
-      inverse_density_[a] = inverse_density;
-      if (nu_per_particle)
-        nu_[a] = alpha_of(a) * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
-      phase_index_[a] = static_cast<double>(f.phase[a]);
-      return;
-    }
-    for (int d = 0; d < Dim; ++d)
-      single.velocity[a][static_cast<std::size_t>(d)] =
-          static_cast<float>(f.velocity_predicted[a][d]);
-    single.density[a] = static_cast<float>(f.density_mid[a]);
-    single.inverse_density[a] = static_cast<float>(inverse_density);
-    single.pressure[a] = static_cast<float>(f.pressure[a]);
-    if (nu_per_particle)
-      single.nu[a] = static_cast<float>(alpha_of(a)) *
-                     static_cast<float>(nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])]);
-    single.phase_index[a] = static_cast<float>(f.phase[a]);
-  };
   const auto set_fields_of_chunk = [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t a = begin; a < end; ++a)
-      set_fields_of(a);
+    for (std::size_t a = begin; a < end; ++a) {
+      f.pressure[a] = tait_pressure(scene_.phase_of(f.phase[a]), f.density_mid[a]);
+      const double inverse_density = 1.0 / f.density_mid[a];
+      if (!single_precision) {
+        inverse_density_[a] = inverse_density;
+        if (nu_per_particle)
+          nu_[a] = alpha_of(a) * nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])];
+        phase_index_[a] = static_cast<double>(f.phase[a]);
+        continue;
+      }
+      for (int d = 0; d < Dim; ++d)
+        single.velocity[a][static_cast<std::size_t>(d)] =
+            static_cast<float>(f.velocity_predicted[a][d]);
+      single.density[a] = static_cast<float>(f.density_mid[a]);
+      single.inverse_density[a] = static_cast<float>(inverse_density);
+      single.pressure[a] = static_cast<float>(f.pressure[a]);
+      if (nu_per_particle)
+        single.nu[a] = static_cast<float>(alpha_of(a)) *
+                       static_cast<float>(nu_per_alpha_of[static_cast<std::size_t>(f.phase[a])]);
+      single.phase_index[a] = static_cast<float>(f.phase[a]);
+    }
   };
   for_each_chunk_of_particles(n, particle_chunk, set_fields_of_chunk);
 }
@@ -675,7 +673,9 @@ void Solver<Dim>::compute_body_accelerations() {
 }
 
 // What check_state finds wrong with fluid particle a, the first of: a non-finite state, a
-// position outside the domain, a density outside [0.5, 2] rho_0
+// position outside the domain, a density outside [0.5, 2] rho_0 (any_state_fault makes the same
+// tests without the early returns: a test changed or added here belongs there too, or the kick
+// would not look for it)
 template <int Dim>
 [[gnu::always_inline]] inline StateFault Solver<Dim>::state_fault(std::size_t a) const {
   const auto& f = scene_.fluid;
