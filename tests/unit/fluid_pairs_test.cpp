@@ -474,23 +474,27 @@ namespace {
 
 // The gathered sums of every particle of c over the whole cloud, told `candidate_phases`, with nu
 // read per particle or (per_phase_nu) selected from the constants, as raw bits.
+// (ranges: the candidates, all of c in one range where empty)
 template <typename Real>
 std::vector<std::uint64_t> gathered_bits(const Cloud& c, CandidatePhases candidate_phases,
-                                         bool approaching_only, bool per_phase_nu) {
+                                         bool approaching_only, bool per_phase_nu,
+                                         std::vector<CandidateRange> ranges = {},
+                                         double background_pressure = 0.0) {
   const std::size_t n = c.position.size();
   const SingleCloud single(c);
   FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
   if (per_phase_nu) fields.nu = nullptr;
   const WendlandC2<2> kernel(h);
-  const std::vector<CandidateRange> everything{{0, static_cast<std::uint32_t>(n)}};
+  if (ranges.empty()) ranges = {{0, static_cast<std::uint32_t>(n)}};
   std::vector<std::uint64_t> bits;
   for (std::size_t a = 0; a < n; ++a) {
     const int phase_a = static_cast<int>(c.phase_index[a]);
-    FluidPairConstants k = constants_for(phase_a, approaching_only);
+    FluidPairConstants k = constants_for(phase_a, approaching_only, background_pressure);
     k.own_nu = 0.3 * nu_per_alpha(phase_a);
     k.other_nu = 0.3 * nu_per_alpha(1 - phase_a);
-    const FluidPairSums<2> sums = sum_fluid_pairs(fields, k, kernel, pair_particle_of(c, a),
-                                                  everything.data(), 1, candidate_phases);
+    const FluidPairSums<2> sums =
+        sum_fluid_pairs(fields, k, kernel, pair_particle_of(c, a), ranges.data(),
+                        static_cast<int>(ranges.size()), candidate_phases);
     for (const double value : {sums.acceleration[0], sums.acceleration[1], sums.density_rate})
       bits.push_back(std::bit_cast<std::uint64_t>(value));
   }
@@ -557,6 +561,33 @@ TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
           << "phase " << phase;
     }
   }
+  // The same over ranges of every length (as SumMatchesTermByTermSumOverRangesOfEveryLength), with
+  // and without a background pressure: full and partial groups, a range that starts at 0 and one
+  // that ends at n. In the AVX-512 build the one-fluid double gather is code of its own
+  // (own_phase_gather_avx512), and this is where its partial groups meet the general sum's.
+  const std::vector<CandidateRange> ranges{{0, 9},   {9, 9},   {10, 11}, {11, 18},
+                                           {18, 26}, {26, 42}, {41, 61}};
+  for (const int phase : {0, 1})
+    for (const double background_pressure : {0.0, 2.0e3}) {
+      Cloud c = make_cloud(61, 43);
+      for (std::size_t i = 0; i < c.position.size(); ++i) {
+        c.phase_index[i] = phase;
+        c.nu[i] = c.alpha[i] * nu_per_alpha(phase);
+      }
+      for (const bool approaching_only : {false, true})
+        for (const bool per_phase_nu : {false, true}) {
+          EXPECT_EQ(gathered_bits<double>(c, CandidatePhases::own_only, approaching_only,
+                                          per_phase_nu, ranges, background_pressure),
+                    gathered_bits<double>(c, CandidatePhases::any, approaching_only, per_phase_nu,
+                                          ranges, background_pressure))
+              << "phase " << phase << ", P_bg " << background_pressure;
+          EXPECT_EQ(gathered_bits<float>(c, CandidatePhases::own_only, approaching_only,
+                                         per_phase_nu, ranges, background_pressure),
+                    gathered_bits<float>(c, CandidatePhases::any, approaching_only, per_phase_nu,
+                                         ranges, background_pressure))
+              << "phase " << phase << ", P_bg " << background_pressure;
+        }
+    }
   // Over a cloud of both fluids the unlike-phase terms matter: the comparison above can fail.
   const Cloud mixed = make_cloud(61, 41);
   EXPECT_NE(gathered_bits<double>(mixed, CandidatePhases::own_only, false, false),

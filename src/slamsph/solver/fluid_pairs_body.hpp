@@ -24,6 +24,146 @@ struct LaneWeightTables {
   alignas(64) static constexpr std::array<Real, 2 * lanes> to = make(Real(1), Real(0));
 };
 
+#if defined(SLAMSPH_PAIR_AVX512)
+// The gather form over candidates of a's own phase, in double, written out in AVX-512 vectors of
+// 8 lanes: the same operations in the same order as fluid_pair_sum_of below (which the other
+// builds run), so every build gives the same bits (tests/unit/fluid_pairs_test.cpp compares it
+// with the general sum, tests/cli/determinism.sh with the AVX2 and baseline builds). What it does
+// that the compiled lane loop does not: a group's x_ab and r^2, formed for its skip test, serve
+// its terms too, and the lanes' sums stay in registers from one range to the next
+// (docs/performance.md).
+template <bool ApproachingOnly, bool NuPerParticle>
+FluidPairSums<2> own_phase_gather_avx512(const FluidPairFields<2, double>& fields,
+                                         const FluidPairConstants& constants,
+                                         const WendlandC2<2>& kernel,
+                                         const FluidPairParticle<2>& particle,
+                                         const CandidateRange* ranges, int range_count) {
+  constexpr int lanes = 8;
+  const double* position = fields.position[0].c.data(); // x, y of each particle in turn
+  const double* velocity = fields.velocity[0].c.data();
+  const __m512i x_of_pairs = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
+  const __m512i y_of_pairs = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
+  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const __m512d x_a = _mm512_set1_pd(particle.position[0]);
+  const __m512d y_a = _mm512_set1_pd(particle.position[1]);
+  const __m512d vx_a = _mm512_set1_pd(particle.velocity[0]);
+  const __m512d vy_a = _mm512_set1_pd(particle.velocity[1]);
+  const __m512d rho_a = _mm512_set1_pd(particle.density);
+  const __m512d inverse_rho_a = _mm512_set1_pd(particle.inverse_density);
+  // P_a + 2 P_bg (docs/method.md C22), as in the general sum
+  const __m512d p_a = _mm512_set1_pd(particle.pressure + 2.0 * constants.background_pressure);
+  const __m512d nu_a = _mm512_set1_pd(particle.nu);
+  const __m512d own_nu = _mm512_set1_pd(constants.own_nu);
+  const __m512d mass_b = _mm512_set1_pd(constants.own_mass);
+  const __m512d r_min = _mm512_set1_pd(constants.r_min);
+  const __m512d minus_eight_over_h = _mm512_set1_pd(-constants.eight_over_smoothing_length);
+  const __m512d half_inverse_h = _mm512_set1_pd(kernel.half_inverse_smoothing_length);
+  const __m512d gradient_normalisation = _mm512_set1_pd(kernel.gradient_normalisation);
+  const double skip_radius = 1.0001 * kernel.support_radius(); // as any_near below
+  const __m512d skip_radius_squared = _mm512_set1_pd(skip_radius * skip_radius);
+  __m512d acceleration_x = zero, acceleration_y = zero, density_rate = zero;
+
+  // x_ab of the 8 candidates from `group` on, and r^2 = |x_ab|^2
+  struct Offsets {
+    __m512d x, y, r_squared;
+  };
+  const auto offsets_of = [&](std::size_t group) __attribute__((always_inline)) {
+    const double* xy = position + 2 * group;
+    const __m512d low = _mm512_loadu_pd(xy), high = _mm512_loadu_pd(xy + 8);
+    Offsets o;
+    o.x = _mm512_sub_pd(x_a, _mm512_permutex2var_pd(low, x_of_pairs, high));
+    o.y = _mm512_sub_pd(y_a, _mm512_permutex2var_pd(low, y_of_pairs, high));
+    o.r_squared = _mm512_add_pd(_mm512_mul_pd(o.x, o.x), _mm512_mul_pd(o.y, o.y));
+    return o;
+  };
+  const auto near_lanes = [&](const Offsets& o) __attribute__((always_inline)) {
+    return static_cast<unsigned>(_mm512_cmp_pd_mask(o.r_squared, skip_radius_squared, _CMP_LT_OQ));
+  };
+  // `weight` is the lanes' 1 or 0 (a range's last group), or null for a full group
+  const auto add_group = [&](std::size_t group, const Offsets& o, const __m512d* weight)
+      __attribute__((always_inline)) {
+    // (the zero-masked form, all lanes: GCC 12 warns of _mm512_sqrt_pd's undefined source)
+    const __m512d r = _mm512_maskz_sqrt_pd(0xff, o.r_squared);
+    // grad_a W_ab = grad_factor x_ab (Wendland C2, kernel.hpp): s = max(1 - r/(2h), 0)
+    const __m512d s_unclipped = _mm512_sub_pd(one, _mm512_mul_pd(r, half_inverse_h));
+    const __m512d s =
+        _mm512_mask_blend_pd(_mm512_cmp_pd_mask(s_unclipped, zero, _CMP_LT_OQ), s_unclipped, zero);
+    __m512d grad_factor =
+        _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(gradient_normalisation, s), s), s);
+    if (weight != nullptr) grad_factor = _mm512_mul_pd(*weight, grad_factor);
+    const double* v = velocity + 2 * group;
+    const __m512d v_low = _mm512_loadu_pd(v), v_high = _mm512_loadu_pd(v + 8);
+    const __m512d vx_b = _mm512_permutex2var_pd(v_low, x_of_pairs, v_high);
+    const __m512d vy_b = _mm512_permutex2var_pd(v_low, y_of_pairs, v_high);
+    // v_ab . x_ab, summed from +0 as the general sum does
+    const __m512d v_dot_x =
+        _mm512_add_pd(_mm512_add_pd(zero, _mm512_mul_pd(_mm512_sub_pd(vx_a, vx_b), o.x)),
+                      _mm512_mul_pd(_mm512_sub_pd(vy_a, vy_b), o.y));
+    const __m512d rho_b = _mm512_loadu_pd(fields.density + group);
+    const __m512d inverse_rho_b = _mm512_loadu_pd(fields.inverse_density + group);
+    const __m512d p_b = _mm512_loadu_pd(fields.pressure + group);
+    // Continuity (paper eq. 1): rho_a (m_b/rho_b) v_ab . grad_a W_ab
+    density_rate = _mm512_add_pd(
+        density_rate, _mm512_mul_pd(_mm512_mul_pd(rho_a, _mm512_mul_pd(mass_b, inverse_rho_b)),
+                                    _mm512_mul_pd(grad_factor, v_dot_x)));
+    // Pressure term (paper eq. 3): (P_a + P_b) / (rho_a rho_b)
+    __m512d bracket =
+        _mm512_mul_pd(_mm512_add_pd(p_a, p_b), _mm512_mul_pd(inverse_rho_a, inverse_rho_b));
+    // Viscosity (paper eqs. 6-7): -8 (nu_a + nu_b) v_ab . x_ab / ((rho_a + rho_b) max(r, r_min) h)
+    const __m512d nu_b = NuPerParticle ? _mm512_loadu_pd(fields.nu + group) : own_nu;
+    const __m512d r_floored =
+        _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r, r_min, _CMP_LT_OQ), r, r_min);
+    const __m512d viscous = _mm512_div_pd(
+        _mm512_mul_pd(_mm512_mul_pd(minus_eight_over_h, _mm512_add_pd(nu_a, nu_b)), v_dot_x),
+        _mm512_mul_pd(_mm512_add_pd(rho_a, rho_b), r_floored));
+    bracket = _mm512_add_pd(
+        bracket, ApproachingOnly ? _mm512_mask_blend_pd(
+                                       _mm512_cmp_pd_mask(v_dot_x, zero, _CMP_LT_OQ), zero, viscous)
+                                 : viscous);
+    // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
+    const __m512d force_factor = _mm512_mul_pd(_mm512_mul_pd(mass_b, bracket), grad_factor);
+    acceleration_x = _mm512_sub_pd(acceleration_x, _mm512_mul_pd(force_factor, o.x));
+    acceleration_y = _mm512_sub_pd(acceleration_y, _mm512_mul_pd(force_factor, o.y));
+  };
+
+  const std::size_t n = fields.count; // at least 8 (the caller's test)
+  for (int range = 0; range < range_count; ++range) {
+    const std::size_t end = ranges[range].end;
+    std::size_t first = ranges[range].begin;
+    for (; first + lanes <= end; first += lanes) {
+      const Offsets o = offsets_of(first);
+      if (near_lanes(o) == 0) continue; // a group with no candidate within reach adds nothing
+      add_group(first, o, nullptr);
+    }
+    if (first == end) continue;
+    // the range's last, partial group, as in the general sum
+    const std::size_t group = std::min<std::size_t>(end >= lanes ? end - lanes : 0, n - lanes);
+    const int lane_first = static_cast<int>(first - group);
+    const int lane_end = static_cast<int>(end - group);
+    const Offsets o = offsets_of(group);
+    const unsigned own_lanes = (0xffu << lane_first) & (0xffu >> (lanes - lane_end));
+    if ((near_lanes(o) & own_lanes) == 0) continue;
+    const __m512d weight =
+        _mm512_mul_pd(_mm512_loadu_pd(LaneWeightTables<double>::from.data() + (lanes - lane_first)),
+                      _mm512_loadu_pd(LaneWeightTables<double>::to.data() + (lanes - lane_end)));
+    add_group(group, o, &weight);
+  }
+
+  // the lanes' partial sums in lane order
+  alignas(64) std::array<double, lanes> x_lanes, y_lanes, density_rate_lanes;
+  _mm512_store_pd(x_lanes.data(), acceleration_x);
+  _mm512_store_pd(y_lanes.data(), acceleration_y);
+  _mm512_store_pd(density_rate_lanes.data(), density_rate);
+  FluidPairSums<2> sums;
+  for (int lane = 0; lane < lanes; ++lane) {
+    sums.acceleration[0] += x_lanes[static_cast<std::size_t>(lane)];
+    sums.acceleration[1] += y_lanes[static_cast<std::size_t>(lane)];
+    sums.density_rate += density_rate_lanes[static_cast<std::size_t>(lane)];
+  }
+  return sums;
+}
+#endif
+
 // The pair sum of particle a. Gather form (Symmetric false): a's terms (paper eqs. 1, 3-8) over
 // every candidate, returned. Symmetric form (docs/method.md C26): every candidate has an index
 // above a, and b's terms, equal and opposite, are added to `accumulators` with a's. OwnPhaseOnly:
@@ -37,6 +177,13 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
                   const CandidateRange* ranges, int range_count, std::size_t a = 0,
                   const FluidPairAccumulators<Dim, Real>* accumulators = nullptr) {
   constexpr int lanes = pair_lanes_of<Real>;
+#if defined(SLAMSPH_PAIR_AVX512)
+  if constexpr (Dim == 2 && std::is_same_v<Real, double> && !Symmetric && OwnPhaseOnly) {
+    if (fields.count >= static_cast<std::size_t>(lanes))
+      return own_phase_gather_avx512<ApproachingOnly, NuPerParticle>(fields, constants, kernel,
+                                                                     particle, ranges, range_count);
+  }
+#endif
   const Vec<Dim>* position = fields.position;
   const PairVelocity<Dim, Real>* velocity = fields.velocity;
   const Real* density = fields.density;
