@@ -41,6 +41,10 @@ FluidPairSums<2> own_phase_gather_avx512(const FluidPairFields<2, double>& field
   constexpr int lanes = 8;
   const double* position = fields.position[0].c.data(); // x, y of each particle in turn
   const double* velocity = fields.velocity[0].c.data();
+  const double* density = fields.density;
+  const double* inverse_density = fields.inverse_density;
+  const double* pressure = fields.pressure;
+  const double* nu = fields.nu;
   const __m512i x_of_pairs = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
   const __m512i y_of_pairs = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
   const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
@@ -99,9 +103,9 @@ FluidPairSums<2> own_phase_gather_avx512(const FluidPairFields<2, double>& field
     const __m512d v_dot_x =
         _mm512_add_pd(_mm512_add_pd(zero, _mm512_mul_pd(_mm512_sub_pd(vx_a, vx_b), o.x)),
                       _mm512_mul_pd(_mm512_sub_pd(vy_a, vy_b), o.y));
-    const __m512d rho_b = _mm512_loadu_pd(fields.density + group);
-    const __m512d inverse_rho_b = _mm512_loadu_pd(fields.inverse_density + group);
-    const __m512d p_b = _mm512_loadu_pd(fields.pressure + group);
+    const __m512d rho_b = _mm512_loadu_pd(density + group);
+    const __m512d inverse_rho_b = _mm512_loadu_pd(inverse_density + group);
+    const __m512d p_b = _mm512_loadu_pd(pressure + group);
     // Continuity (paper eq. 1): rho_a (m_b/rho_b) v_ab . grad_a W_ab
     density_rate = _mm512_add_pd(
         density_rate, _mm512_mul_pd(_mm512_mul_pd(rho_a, _mm512_mul_pd(mass_b, inverse_rho_b)),
@@ -110,7 +114,7 @@ FluidPairSums<2> own_phase_gather_avx512(const FluidPairFields<2, double>& field
     __m512d bracket =
         _mm512_mul_pd(_mm512_add_pd(p_a, p_b), _mm512_mul_pd(inverse_rho_a, inverse_rho_b));
     // Viscosity (paper eqs. 6-7): -8 (nu_a + nu_b) v_ab . x_ab / ((rho_a + rho_b) max(r, r_min) h)
-    const __m512d nu_b = NuPerParticle ? _mm512_loadu_pd(fields.nu + group) : own_nu;
+    const __m512d nu_b = NuPerParticle ? _mm512_loadu_pd(nu + group) : own_nu;
     const __m512d r_floored =
         _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r, r_min, _CMP_LT_OQ), r, r_min);
     const __m512d viscous = _mm512_div_pd(
