@@ -25,118 +25,211 @@ struct LaneWeightTables {
 };
 
 #if defined(SLAMSPH_PAIR_AVX512)
-// The gather form over candidates of a's own phase, in double, written out in AVX-512 vectors of
-// 8 lanes: the same operations in the same order as fluid_pair_sum_of below (which the other
-// builds run), so every build gives the same bits (tests/unit/fluid_pairs_test.cpp compares it
-// with the general sum, tests/cli/determinism.sh with the AVX2 and baseline builds). What it does
-// that the compiled lane loop does not: a group's x_ab and r^2, formed for its skip test, serve
-// its terms too, and the lanes' sums stay in registers from one range to the next
-// (docs/performance.md).
-template <bool ApproachingOnly, bool NuPerParticle>
-FluidPairSums<2> own_phase_gather_avx512(const FluidPairFields<2, double>& fields,
-                                         const FluidPairConstants& constants,
-                                         const WendlandC2<2>& kernel,
-                                         const FluidPairParticle<2>& particle,
-                                         const CandidateRange* ranges, int range_count) {
-  constexpr int lanes = 8;
+// AVX-512 vectors of the pair arithmetic's type: 8 lanes of double, 16 of float, with the few
+// operations the one-fluid gather below uses, each one IEEE operation as in the general sum.
+template <typename Real>
+struct Avx512Lanes;
+
+template <>
+struct Avx512Lanes<double> {
+  using V = __m512d;
+  static constexpr int lanes = 8;
+  static V set(double value) { return _mm512_set1_pd(value); }
+  static V load(const double* values) { return _mm512_loadu_pd(values); }
+  static V add(V a, V b) { return _mm512_add_pd(a, b); }
+  static V subtract(V a, V b) { return _mm512_sub_pd(a, b); }
+  static V multiply(V a, V b) { return _mm512_mul_pd(a, b); }
+  static V divide(V a, V b) { return _mm512_div_pd(a, b); }
+  // (the zero-masked form, all lanes: GCC 12 warns of _mm512_sqrt_pd's undefined source)
+  static V square_root(V a) { return _mm512_maskz_sqrt_pd(0xff, a); }
+  // std::max(a, b) lane by lane: a < b ? b : a
+  static V max(V a, V b) {
+    return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), a, b);
+  }
+  // value where v < 0, else +0
+  static V where_negative(V v, V value) {
+    return _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_LT_OQ), value);
+  }
+  // the x and the y of `lanes` (x, y) pairs
+  static void split_pairs(const double* xy, V& x, V& y) {
+    const __m512i x_of_pairs = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
+    const __m512i y_of_pairs = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
+    const V low = _mm512_loadu_pd(xy), high = _mm512_loadu_pd(xy + 8);
+    x = _mm512_permutex2var_pd(low, x_of_pairs, high);
+    y = _mm512_permutex2var_pd(low, y_of_pairs, high);
+  }
+  // the lanes' partial sums in lane order, from +0
+  static double sum_of_lanes(V v) {
+    alignas(64) std::array<double, lanes> values;
+    _mm512_store_pd(values.data(), v);
+    double sum = 0.0;
+    for (const double value : values)
+      sum += value;
+    return sum;
+  }
+};
+
+template <>
+struct Avx512Lanes<float> {
+  using V = __m512;
+  static constexpr int lanes = 16;
+  static V set(double value) { return _mm512_set1_ps(float(value)); }
+  static V load(const float* values) { return _mm512_loadu_ps(values); }
+  static V add(V a, V b) { return _mm512_add_ps(a, b); }
+  static V subtract(V a, V b) { return _mm512_sub_ps(a, b); }
+  static V multiply(V a, V b) { return _mm512_mul_ps(a, b); }
+  static V divide(V a, V b) { return _mm512_div_ps(a, b); }
+  static V square_root(V a) { return _mm512_maskz_sqrt_ps(0xffff, a); }
+  static V max(V a, V b) {
+    return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ), a, b);
+  }
+  static V where_negative(V v, V value) {
+    return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(v, _mm512_setzero_ps(), _CMP_LT_OQ), value);
+  }
+  static void split_pairs(const float* xy, V& x, V& y) {
+    const __m512i x_of_pairs =
+        _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+    const __m512i y_of_pairs =
+        _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+    const V low = _mm512_loadu_ps(xy), high = _mm512_loadu_ps(xy + 16);
+    x = _mm512_permutex2var_ps(low, x_of_pairs, high);
+    y = _mm512_permutex2var_ps(low, y_of_pairs, high);
+  }
+  // the lanes' partial sums pairwise in the general sum's tree (lane i + lane i + width), then
+  // in double
+  static double sum_of_lanes(V v) {
+    const __m256 eight = _mm256_add_ps(_mm512_maskz_extractf32x8_ps(0xff, v, 0),
+                                       _mm512_maskz_extractf32x8_ps(0xff, v, 1));
+    const __m128 four = _mm_add_ps(_mm256_castps256_ps128(eight), _mm256_extractf128_ps(eight, 1));
+    const __m128 two = _mm_add_ps(four, _mm_movehl_ps(four, four));
+    return double(_mm_cvtss_f32(_mm_add_ss(two, _mm_shuffle_ps(two, two, 1))));
+  }
+};
+
+// x_ab (in double, where it is a small difference of two large numbers) of the candidates from
+// `group` on, 8 at a time, rounded to Real, |x_ab|^2 in Real, and which lanes lie within `radius
+// squared` by |x_ab|^2 in double (any_near below: the same test).
+template <typename Real>
+struct GroupOffsets {
+  typename Avx512Lanes<Real>::V x, y, r_squared;
+  unsigned near = 0;
+};
+template <typename Real>
+[[gnu::always_inline]] inline GroupOffsets<Real>
+offsets_of_group(const double* position, std::size_t group, __m512d x_a, __m512d y_a,
+                 __m512d radius_squared) {
+  using L = Avx512Lanes<Real>;
+  __m512d x[L::lanes / 8], y[L::lanes / 8];
+  GroupOffsets<Real> o;
+  for (int eight = 0; eight < L::lanes / 8; ++eight) {
+    __m512d x_b, y_b;
+    Avx512Lanes<double>::split_pairs(position + 2 * (group + static_cast<std::size_t>(8 * eight)),
+                                     x_b, y_b);
+    const int e = eight;
+    x[e] = _mm512_sub_pd(x_a, x_b);
+    y[e] = _mm512_sub_pd(y_a, y_b);
+    const __m512d r_squared = _mm512_add_pd(_mm512_mul_pd(x[e], x[e]), _mm512_mul_pd(y[e], y[e]));
+    o.near |= static_cast<unsigned>(_mm512_cmp_pd_mask(r_squared, radius_squared, _CMP_LT_OQ))
+              << (8 * eight);
+    if constexpr (std::is_same_v<Real, double>) {
+      // r^2 as the general sum forms it, (+0 + x^2) + y^2: the same bits, since x^2 >= +0
+      o.x = x[e], o.y = y[e], o.r_squared = r_squared;
+    }
+  }
+  if constexpr (std::is_same_v<Real, float>) {
+    o.x = _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xff, x[0])),
+                             _mm512_maskz_cvtpd_ps(0xff, x[1]), 1);
+    o.y = _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xff, y[0])),
+                             _mm512_maskz_cvtpd_ps(0xff, y[1]), 1);
+    o.r_squared = _mm512_add_ps(_mm512_mul_ps(o.x, o.x), _mm512_mul_ps(o.y, o.y));
+  }
+  return o;
+}
+
+// The gather form over candidates of a's own phase, written out in AVX-512 vectors: the same
+// operations in the same order as fluid_pair_sum_of below (which the other builds run), so every
+// build gives the same bits (tests/unit/fluid_pairs_test.cpp compares it with the general sum,
+// tests/cli/determinism.sh with the AVX2 and baseline builds). What it does that the compiled
+// lane loop does not: a group's x_ab, formed for its skip test, serves its terms too, and the
+// lanes' sums stay in registers from one range to the next (docs/performance.md).
+template <typename Real, bool ApproachingOnly, bool NuPerParticle>
+FluidPairSums<2>
+own_phase_gather_avx512(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
+                        const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
+                        const CandidateRange* ranges, int range_count) {
+  using L = Avx512Lanes<Real>;
+  using V = typename L::V;
+  constexpr int lanes = L::lanes;
   const double* position = fields.position[0].c.data(); // x, y of each particle in turn
-  const double* velocity = fields.velocity[0].c.data();
-  const double* density = fields.density;
-  const double* inverse_density = fields.inverse_density;
-  const double* pressure = fields.pressure;
-  const double* nu = fields.nu;
-  const __m512i x_of_pairs = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
-  const __m512i y_of_pairs = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
-  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const Real* velocity;                                 // vx, vy of each particle in turn
+  if constexpr (std::is_same_v<Real, double>)
+    velocity = fields.velocity[0].c.data();
+  else
+    velocity = fields.velocity[0].data();
+  const Real* density = fields.density;
+  const Real* inverse_density = fields.inverse_density;
+  const Real* pressure = fields.pressure;
+  const Real* nu = fields.nu;
+  const V zero = L::set(0.0), one = L::set(1.0);
   const __m512d x_a = _mm512_set1_pd(particle.position[0]);
   const __m512d y_a = _mm512_set1_pd(particle.position[1]);
-  const __m512d vx_a = _mm512_set1_pd(particle.velocity[0]);
-  const __m512d vy_a = _mm512_set1_pd(particle.velocity[1]);
-  const __m512d rho_a = _mm512_set1_pd(particle.density);
-  const __m512d inverse_rho_a = _mm512_set1_pd(particle.inverse_density);
+  const V vx_a = L::set(Real(particle.velocity[0])), vy_a = L::set(Real(particle.velocity[1]));
+  const V rho_a = L::set(Real(particle.density));
+  const V inverse_rho_a = L::set(Real(particle.inverse_density));
   // P_a + 2 P_bg (docs/method.md C22), as in the general sum
-  const __m512d p_a = _mm512_set1_pd(particle.pressure + 2.0 * constants.background_pressure);
-  const __m512d nu_a = _mm512_set1_pd(particle.nu);
-  const __m512d own_nu = _mm512_set1_pd(constants.own_nu);
-  const __m512d mass_b = _mm512_set1_pd(constants.own_mass);
-  const __m512d r_min = _mm512_set1_pd(constants.r_min);
-  const __m512d minus_eight_over_h = _mm512_set1_pd(-constants.eight_over_smoothing_length);
-  const __m512d half_inverse_h = _mm512_set1_pd(kernel.half_inverse_smoothing_length);
-  const __m512d gradient_normalisation = _mm512_set1_pd(kernel.gradient_normalisation);
+  const V p_a = L::set(Real(particle.pressure + 2.0 * constants.background_pressure));
+  const V nu_a = L::set(Real(particle.nu)), own_nu = L::set(Real(constants.own_nu));
+  const V mass_b = L::set(Real(constants.own_mass));
+  const V r_min = L::set(Real(constants.r_min));
+  const V minus_eight_over_h = L::set(-Real(constants.eight_over_smoothing_length));
+  const V half_inverse_h = L::set(Real(kernel.half_inverse_smoothing_length));
+  const V gradient_normalisation = L::set(Real(kernel.gradient_normalisation));
   const double skip_radius = 1.0001 * kernel.support_radius(); // as any_near below
   const __m512d skip_radius_squared = _mm512_set1_pd(skip_radius * skip_radius);
-  __m512d acceleration_x = zero, acceleration_y = zero, density_rate = zero;
+  V acceleration_x = zero, acceleration_y = zero, density_rate = zero;
 
-  // x_ab of the 8 candidates from `group` on, and r^2 = |x_ab|^2
-  struct Offsets {
-    __m512d x, y, r_squared;
-  };
-  const auto offsets_of = [&](std::size_t group) __attribute__((always_inline)) {
-    const double* xy = position + 2 * group;
-    const __m512d low = _mm512_loadu_pd(xy), high = _mm512_loadu_pd(xy + 8);
-    Offsets o;
-    o.x = _mm512_sub_pd(x_a, _mm512_permutex2var_pd(low, x_of_pairs, high));
-    o.y = _mm512_sub_pd(y_a, _mm512_permutex2var_pd(low, y_of_pairs, high));
-    o.r_squared = _mm512_add_pd(_mm512_mul_pd(o.x, o.x), _mm512_mul_pd(o.y, o.y));
-    return o;
-  };
-  const auto near_lanes = [&](const Offsets& o) __attribute__((always_inline)) {
-    return static_cast<unsigned>(_mm512_cmp_pd_mask(o.r_squared, skip_radius_squared, _CMP_LT_OQ));
-  };
   // `weight` is the lanes' 1 or 0 (a range's last group), or null for a full group
-  const auto add_group = [&](std::size_t group, const Offsets& o, const __m512d* weight)
+  const auto add_group = [&](std::size_t group, const GroupOffsets<Real>& o, const V* weight)
       __attribute__((always_inline)) {
-    // (the zero-masked form, all lanes: GCC 12 warns of _mm512_sqrt_pd's undefined source)
-    const __m512d r = _mm512_maskz_sqrt_pd(0xff, o.r_squared);
+    const V r = L::square_root(o.r_squared);
     // grad_a W_ab = grad_factor x_ab (Wendland C2, kernel.hpp): s = max(1 - r/(2h), 0)
-    const __m512d s_unclipped = _mm512_sub_pd(one, _mm512_mul_pd(r, half_inverse_h));
-    const __m512d s =
-        _mm512_mask_blend_pd(_mm512_cmp_pd_mask(s_unclipped, zero, _CMP_LT_OQ), s_unclipped, zero);
-    __m512d grad_factor =
-        _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(gradient_normalisation, s), s), s);
-    if (weight != nullptr) grad_factor = _mm512_mul_pd(*weight, grad_factor);
-    const double* v = velocity + 2 * group;
-    const __m512d v_low = _mm512_loadu_pd(v), v_high = _mm512_loadu_pd(v + 8);
-    const __m512d vx_b = _mm512_permutex2var_pd(v_low, x_of_pairs, v_high);
-    const __m512d vy_b = _mm512_permutex2var_pd(v_low, y_of_pairs, v_high);
+    const V s = L::max(L::subtract(one, L::multiply(r, half_inverse_h)), zero);
+    V grad_factor = L::multiply(L::multiply(L::multiply(gradient_normalisation, s), s), s);
+    if (weight != nullptr) grad_factor = L::multiply(*weight, grad_factor);
+    V vx_b, vy_b;
+    L::split_pairs(velocity + 2 * group, vx_b, vy_b);
     // v_ab . x_ab, summed from +0 as the general sum does
-    const __m512d v_dot_x =
-        _mm512_add_pd(_mm512_add_pd(zero, _mm512_mul_pd(_mm512_sub_pd(vx_a, vx_b), o.x)),
-                      _mm512_mul_pd(_mm512_sub_pd(vy_a, vy_b), o.y));
-    const __m512d rho_b = _mm512_loadu_pd(density + group);
-    const __m512d inverse_rho_b = _mm512_loadu_pd(inverse_density + group);
-    const __m512d p_b = _mm512_loadu_pd(pressure + group);
+    const V v_dot_x = L::add(L::add(zero, L::multiply(L::subtract(vx_a, vx_b), o.x)),
+                             L::multiply(L::subtract(vy_a, vy_b), o.y));
+    const V rho_b = L::load(density + group);
+    const V inverse_rho_b = L::load(inverse_density + group);
     // Continuity (paper eq. 1): rho_a (m_b/rho_b) v_ab . grad_a W_ab
-    density_rate = _mm512_add_pd(
-        density_rate, _mm512_mul_pd(_mm512_mul_pd(rho_a, _mm512_mul_pd(mass_b, inverse_rho_b)),
-                                    _mm512_mul_pd(grad_factor, v_dot_x)));
+    density_rate =
+        L::add(density_rate, L::multiply(L::multiply(rho_a, L::multiply(mass_b, inverse_rho_b)),
+                                         L::multiply(grad_factor, v_dot_x)));
     // Pressure term (paper eq. 3): (P_a + P_b) / (rho_a rho_b)
-    __m512d bracket =
-        _mm512_mul_pd(_mm512_add_pd(p_a, p_b), _mm512_mul_pd(inverse_rho_a, inverse_rho_b));
+    V bracket = L::multiply(L::add(p_a, L::load(pressure + group)),
+                            L::multiply(inverse_rho_a, inverse_rho_b));
     // Viscosity (paper eqs. 6-7): -8 (nu_a + nu_b) v_ab . x_ab / ((rho_a + rho_b) max(r, r_min) h)
-    const __m512d nu_b = NuPerParticle ? _mm512_loadu_pd(nu + group) : own_nu;
-    const __m512d r_floored =
-        _mm512_mask_blend_pd(_mm512_cmp_pd_mask(r, r_min, _CMP_LT_OQ), r, r_min);
-    const __m512d viscous = _mm512_div_pd(
-        _mm512_mul_pd(_mm512_mul_pd(minus_eight_over_h, _mm512_add_pd(nu_a, nu_b)), v_dot_x),
-        _mm512_mul_pd(_mm512_add_pd(rho_a, rho_b), r_floored));
-    bracket = _mm512_add_pd(
-        bracket, ApproachingOnly ? _mm512_mask_blend_pd(
-                                       _mm512_cmp_pd_mask(v_dot_x, zero, _CMP_LT_OQ), zero, viscous)
-                                 : viscous);
+    const V nu_b = NuPerParticle ? L::load(nu + group) : own_nu;
+    const V viscous =
+        L::divide(L::multiply(L::multiply(minus_eight_over_h, L::add(nu_a, nu_b)), v_dot_x),
+                  L::multiply(L::add(rho_a, rho_b), L::max(r, r_min)));
+    bracket = L::add(bracket, ApproachingOnly ? L::where_negative(v_dot_x, viscous) : viscous);
     // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
-    const __m512d force_factor = _mm512_mul_pd(_mm512_mul_pd(mass_b, bracket), grad_factor);
-    acceleration_x = _mm512_sub_pd(acceleration_x, _mm512_mul_pd(force_factor, o.x));
-    acceleration_y = _mm512_sub_pd(acceleration_y, _mm512_mul_pd(force_factor, o.y));
+    const V force_factor = L::multiply(L::multiply(mass_b, bracket), grad_factor);
+    acceleration_x = L::subtract(acceleration_x, L::multiply(force_factor, o.x));
+    acceleration_y = L::subtract(acceleration_y, L::multiply(force_factor, o.y));
   };
 
-  const std::size_t n = fields.count; // at least 8 (the caller's test)
+  const std::size_t n = fields.count; // at least `lanes` (the caller's test)
   for (int range = 0; range < range_count; ++range) {
     const std::size_t end = ranges[range].end;
     std::size_t first = ranges[range].begin;
     for (; first + lanes <= end; first += lanes) {
-      const Offsets o = offsets_of(first);
-      if (near_lanes(o) == 0) continue; // a group with no candidate within reach adds nothing
+      const GroupOffsets<Real> o =
+          offsets_of_group<Real>(position, first, x_a, y_a, skip_radius_squared);
+      if (o.near == 0) continue; // a group with no candidate within reach adds nothing
       add_group(first, o, nullptr);
     }
     if (first == end) continue;
@@ -144,26 +237,21 @@ FluidPairSums<2> own_phase_gather_avx512(const FluidPairFields<2, double>& field
     const std::size_t group = std::min<std::size_t>(end >= lanes ? end - lanes : 0, n - lanes);
     const int lane_first = static_cast<int>(first - group);
     const int lane_end = static_cast<int>(end - group);
-    const Offsets o = offsets_of(group);
-    const unsigned own_lanes = (0xffu << lane_first) & (0xffu >> (lanes - lane_end));
-    if ((near_lanes(o) & own_lanes) == 0) continue;
-    const __m512d weight =
-        _mm512_mul_pd(_mm512_loadu_pd(LaneWeightTables<double>::from.data() + (lanes - lane_first)),
-                      _mm512_loadu_pd(LaneWeightTables<double>::to.data() + (lanes - lane_end)));
+    const GroupOffsets<Real> o =
+        offsets_of_group<Real>(position, group, x_a, y_a, skip_radius_squared);
+    constexpr unsigned all_lanes = (1u << lanes) - 1u;
+    const unsigned own_lanes = (all_lanes << lane_first) & (all_lanes >> (lanes - lane_end));
+    if ((o.near & own_lanes) == 0) continue;
+    const V weight =
+        L::multiply(L::load(LaneWeightTables<Real>::from.data() + (lanes - lane_first)),
+                    L::load(LaneWeightTables<Real>::to.data() + (lanes - lane_end)));
     add_group(group, o, &weight);
   }
 
-  // the lanes' partial sums in lane order
-  alignas(64) std::array<double, lanes> x_lanes, y_lanes, density_rate_lanes;
-  _mm512_store_pd(x_lanes.data(), acceleration_x);
-  _mm512_store_pd(y_lanes.data(), acceleration_y);
-  _mm512_store_pd(density_rate_lanes.data(), density_rate);
   FluidPairSums<2> sums;
-  for (int lane = 0; lane < lanes; ++lane) {
-    sums.acceleration[0] += x_lanes[static_cast<std::size_t>(lane)];
-    sums.acceleration[1] += y_lanes[static_cast<std::size_t>(lane)];
-    sums.density_rate += density_rate_lanes[static_cast<std::size_t>(lane)];
-  }
+  sums.acceleration[0] = L::sum_of_lanes(acceleration_x);
+  sums.acceleration[1] = L::sum_of_lanes(acceleration_y);
+  sums.density_rate = L::sum_of_lanes(density_rate);
   return sums;
 }
 #endif
@@ -182,10 +270,10 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
                   const FluidPairAccumulators<Dim, Real>* accumulators = nullptr) {
   constexpr int lanes = pair_lanes_of<Real>;
 #if defined(SLAMSPH_PAIR_AVX512)
-  if constexpr (Dim == 2 && std::is_same_v<Real, double> && !Symmetric && OwnPhaseOnly) {
+  if constexpr (Dim == 2 && !Symmetric && OwnPhaseOnly) {
     if (fields.count >= static_cast<std::size_t>(lanes))
-      return own_phase_gather_avx512<ApproachingOnly, NuPerParticle>(fields, constants, kernel,
-                                                                     particle, ranges, range_count);
+      return own_phase_gather_avx512<Real, ApproachingOnly, NuPerParticle>(
+          fields, constants, kernel, particle, ranges, range_count);
   }
 #endif
   const Vec<Dim>* position = fields.position;
