@@ -73,6 +73,7 @@ bench: build
 	./$(BUILD_DIR)/bench/bench_plate_drop
 	./$(BUILD_DIR)/bench/bench_dambreak
 	./$(BUILD_DIR)/bench/bench_pair_groups
+	./$(BUILD_DIR)/bench/bench_compact_list
 
 clean:
 	rm -rf $(BUILD_DIR) build-sanitize build-fuzz

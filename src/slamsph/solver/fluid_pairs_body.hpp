@@ -1,7 +1,8 @@
 // The pair sum's body (included by fluid_pairs.cpp once per instruction-set build, inside a
 // namespace of its own; no include guard on purpose): the templates of the sum, and the four
 // entry points gather() and symmetric() in double and float. The includer defines
-// SLAMSPH_PAIR_AVX512 for the AVX-512 build.
+// SLAMSPH_PAIR_AVX512 for the AVX-512 build, which has the gather over one fluid's candidates
+// written out in AVX-512 vectors as well (own_phase_gather_avx512).
 
 // Where a group's terms of the other particle b go (the symmetric form only).
 enum class Reactions { none, to_accumulators, to_lanes };
@@ -125,15 +126,15 @@ offsets_of_group(const double* position, std::size_t group, __m512d x_a, __m512d
     __m512d x_b, y_b;
     Avx512Lanes<double>::split_pairs(position + 2 * (group + static_cast<std::size_t>(8 * eight)),
                                      x_b, y_b);
-    const int e = eight;
-    x[e] = _mm512_sub_pd(x_a, x_b);
-    y[e] = _mm512_sub_pd(y_a, y_b);
-    const __m512d r_squared = _mm512_add_pd(_mm512_mul_pd(x[e], x[e]), _mm512_mul_pd(y[e], y[e]));
+    x[eight] = _mm512_sub_pd(x_a, x_b);
+    y[eight] = _mm512_sub_pd(y_a, y_b);
+    const __m512d r_squared =
+        _mm512_add_pd(_mm512_mul_pd(x[eight], x[eight]), _mm512_mul_pd(y[eight], y[eight]));
     o.near |= static_cast<unsigned>(_mm512_cmp_pd_mask(r_squared, radius_squared, _CMP_LT_OQ))
               << (8 * eight);
     if constexpr (std::is_same_v<Real, double>) {
       // r^2 as the general sum forms it, (+0 + x^2) + y^2: the same bits, since x^2 >= +0
-      o.x = x[e], o.y = y[e], o.r_squared = r_squared;
+      o.x = x[eight], o.y = y[eight], o.r_squared = r_squared;
     }
   }
   if constexpr (std::is_same_v<Real, float>) {
