@@ -2,7 +2,7 @@
 // namespace of its own; no include guard on purpose): the templates of the sum, and the four
 // entry points gather() and symmetric() in double and float. The includer defines
 // SLAMSPH_PAIR_AVX512 for the AVX-512 build, which has the gather over one fluid's candidates
-// written out in AVX-512 vectors as well (own_phase_gather_avx512).
+// written out in AVX-512 vectors as well (gather_avx512).
 
 // Where a group's terms of the other particle b go (the symmetric form only).
 enum class Reactions { none, to_accumulators, to_lanes };
@@ -51,6 +51,12 @@ struct Avx512Lanes<double> {
   static V where_negative(V v, V value) {
     return _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_LT_OQ), value);
   }
+  static unsigned equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
+  // where (lanes in `mask`) ? if_set : if_clear
+  static V select(unsigned mask, V if_set, V if_clear) {
+    return _mm512_mask_blend_pd(static_cast<__mmask8>(mask), if_clear, if_set);
+  }
+  static V absolute(V a) { return _mm512_abs_pd(a); }
   // the x and the y of `lanes` (x, y) pairs
   static void split_pairs(const double* xy, V& x, V& y) {
     const __m512i x_of_pairs = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
@@ -87,6 +93,11 @@ struct Avx512Lanes<float> {
   static V where_negative(V v, V value) {
     return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(v, _mm512_setzero_ps(), _CMP_LT_OQ), value);
   }
+  static unsigned equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
+  static V select(unsigned mask, V if_set, V if_clear) {
+    return _mm512_mask_blend_ps(static_cast<__mmask16>(mask), if_clear, if_set);
+  }
+  static V absolute(V a) { return _mm512_abs_ps(a); }
   static void split_pairs(const float* xy, V& x, V& y) {
     const __m512i x_of_pairs =
         _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
@@ -147,17 +158,17 @@ offsets_of_group(const double* position, std::size_t group, __m512d x_a, __m512d
   return o;
 }
 
-// The gather form over candidates of a's own phase, written out in AVX-512 vectors: the same
-// operations in the same order as fluid_pair_sum_of below (which the other builds run), so every
-// build gives the same bits (tests/unit/fluid_pairs_test.cpp compares it with the general sum,
-// tests/cli/determinism.sh with the AVX2 and baseline builds). What it does that the compiled
-// lane loop does not: a group's x_ab, formed for its skip test, serves its terms too, and the
-// lanes' sums stay in registers from one range to the next (docs/performance.md).
-template <typename Real, bool ApproachingOnly, bool NuPerParticle>
-FluidPairSums<2>
-own_phase_gather_avx512(const FluidPairFields<2, Real>& fields, const FluidPairConstants& constants,
-                        const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
-                        const CandidateRange* ranges, int range_count) {
+// The gather form (fluid_pair_sum_of below, which the other builds run) written out in AVX-512
+// vectors: the same operations in the same order, so every build gives the same bits
+// (tests/cli/determinism.sh compares the AVX2 and baseline builds with it; the unit tests compare
+// its one-fluid form with its general one). What it does that the compiled lane loop does not: a
+// group's x_ab, formed for its skip test, serves its terms too, and the lanes' sums stay in
+// registers from one range to the next (docs/performance.md). OwnPhaseOnly as below.
+template <typename Real, bool ApproachingOnly, bool NuPerParticle, bool OwnPhaseOnly>
+FluidPairSums<2> gather_avx512(const FluidPairFields<2, Real>& fields,
+                               const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                               const FluidPairParticle<2>& particle, const CandidateRange* ranges,
+                               int range_count) {
   using L = Avx512Lanes<Real>;
   using V = typename L::V;
   constexpr int lanes = L::lanes;
@@ -180,7 +191,13 @@ own_phase_gather_avx512(const FluidPairFields<2, Real>& fields, const FluidPairC
   // P_a + 2 P_bg (docs/method.md C22), as in the general sum
   const V p_a = L::set(Real(particle.pressure + 2.0 * constants.background_pressure));
   const V nu_a = L::set(Real(particle.nu)), own_nu = L::set(Real(constants.own_nu));
-  const V mass_b = L::set(Real(constants.own_mass));
+  const V own_mass = L::set(Real(constants.own_mass));
+  // (the general form's b of the other phase)
+  const V other_mass = L::set(Real(constants.other_mass)),
+          other_nu = L::set(Real(constants.other_nu));
+  const V unlike_interface_coefficient = L::set(Real(constants.unlike_interface_coefficient));
+  const V phase_a = L::set(Real(particle.phase_index)), two = L::set(2.0);
+  const Real* phase_index = fields.phase_index;
   const V r_min = L::set(Real(constants.r_min));
   const V minus_eight_over_h = L::set(-Real(constants.eight_over_smoothing_length));
   const V half_inverse_h = L::set(Real(kernel.half_inverse_smoothing_length));
@@ -204,18 +221,40 @@ own_phase_gather_avx512(const FluidPairFields<2, Real>& fields, const FluidPairC
                              L::multiply(L::subtract(vy_a, vy_b), o.y));
     const V rho_b = L::load(density + group);
     const V inverse_rho_b = L::load(inverse_density + group);
+    // the lanes whose b is of a's phase: all of them in the one-fluid form
+    const unsigned like_phase =
+        OwnPhaseOnly ? (1u << lanes) - 1u : L::equal(L::load(phase_index + group), phase_a);
+    const V mass_b = OwnPhaseOnly ? own_mass : L::select(like_phase, own_mass, other_mass);
     // Continuity (paper eq. 1): rho_a (m_b/rho_b) v_ab . grad_a W_ab
     density_rate =
         L::add(density_rate, L::multiply(L::multiply(rho_a, L::multiply(mass_b, inverse_rho_b)),
                                          L::multiply(grad_factor, v_dot_x)));
     // Pressure term (paper eq. 3): (P_a + P_b) / (rho_a rho_b)
-    V bracket = L::multiply(L::add(p_a, L::load(pressure + group)),
-                            L::multiply(inverse_rho_a, inverse_rho_b));
-    // Viscosity (paper eqs. 6-7): -8 (nu_a + nu_b) v_ab . x_ab / ((rho_a + rho_b) max(r, r_min) h)
-    const V nu_b = NuPerParticle ? L::load(nu + group) : own_nu;
-    const V viscous =
-        L::divide(L::multiply(L::multiply(minus_eight_over_h, L::add(nu_a, nu_b)), v_dot_x),
-                  L::multiply(L::add(rho_a, rho_b), L::max(r, r_min)));
+    const V pressure_ab = L::multiply(L::add(p_a, L::load(pressure + group)),
+                                      L::multiply(inverse_rho_a, inverse_rho_b));
+    V bracket = pressure_ab;
+    // Interface term (paper eq. 4): eps |(rho0_a - rho0_b)/(rho0_a + rho0_b)| |pressure term|, +0
+    // for like phases
+    if constexpr (!OwnPhaseOnly)
+      bracket =
+          L::add(bracket, L::multiply(L::select(like_phase, zero, unlike_interface_coefficient),
+                                      L::absolute(pressure_ab)));
+    // Viscosity (paper eqs. 6-8): -8 [nu/rho]_ab v_ab . x_ab / (max(r, r_min) h), [nu/rho]_ab as
+    // (nu_a + nu_b) / (rho_a + rho_b) for like phases, 2 nu_a nu_b / (nu_a rho_a + nu_b rho_b)
+    // for unlike ones
+    V nu_b = own_nu;
+    if constexpr (NuPerParticle)
+      nu_b = L::load(nu + group);
+    else if constexpr (!OwnPhaseOnly)
+      nu_b = L::select(like_phase, own_nu, other_nu);
+    V numerator = L::add(nu_a, nu_b), denominator = L::add(rho_a, rho_b);
+    if constexpr (!OwnPhaseOnly) {
+      numerator = L::select(like_phase, numerator, L::multiply(L::multiply(two, nu_a), nu_b));
+      denominator = L::select(like_phase, denominator,
+                              L::add(L::multiply(nu_a, rho_a), L::multiply(nu_b, rho_b)));
+    }
+    const V viscous = L::divide(L::multiply(L::multiply(minus_eight_over_h, numerator), v_dot_x),
+                                L::multiply(denominator, L::max(r, r_min)));
     bracket = L::add(bracket, ApproachingOnly ? L::where_negative(v_dot_x, viscous) : viscous);
     // Momentum (paper eq. 3): dv_a/dt = -sum_b m_b [ ... ] grad_a W_ab
     const V force_factor = L::multiply(L::multiply(mass_b, bracket), grad_factor);
@@ -271,9 +310,9 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
                   const FluidPairAccumulators<Dim, Real>* accumulators = nullptr) {
   constexpr int lanes = pair_lanes_of<Real>;
 #if defined(SLAMSPH_PAIR_AVX512)
-  if constexpr (Dim == 2 && !Symmetric && OwnPhaseOnly) {
+  if constexpr (Dim == 2 && !Symmetric) {
     if (fields.count >= static_cast<std::size_t>(lanes))
-      return own_phase_gather_avx512<Real, ApproachingOnly, NuPerParticle>(
+      return gather_avx512<Real, ApproachingOnly, NuPerParticle, OwnPhaseOnly>(
           fields, constants, kernel, particle, ranges, range_count);
   }
 #endif
