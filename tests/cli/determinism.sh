@@ -3,7 +3,8 @@
 # with the pair sum in double and in float (physics.pair_precision, docs/method.md C25), gathered
 # and symmetric (physics.pair_sum, C26); and so do the pair sum's AVX2 and baseline builds
 # (SLAMSPH_PAIR_BUILD=avx2, baseline) against the best build the machine has (AVX-512 where it
-# has it).
+# has it, whose gather is code of its own), also with the viscosity switch and approaching-only
+# viscosity.
 set -eu
 slamsph=$1 case_file=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -30,8 +31,23 @@ for pair_sum in gather symmetric; do
     done
   done
 done
+# the gather's other variants (nu per particle with the viscosity switch, viscosity on approaching
+# pairs only), in both precisions, against the AVX2 and baseline builds
+for precision in double float; do
+  mode=$precision-switch-approaching
+  variant=(--set physics.pair_precision=$precision --set physics.viscosity_switch=morris_monaghan
+           --set physics.viscosity=approaching)
+  "$slamsph" run "$case_file" --threads 2 --out "$work/$mode" "${common[@]}" "${variant[@]}"
+  for build in avx2 baseline; do
+    SLAMSPH_PAIR_BUILD=$build "$slamsph" run "$case_file" --threads 2 --out "$work/$mode-$build" \
+      "${common[@]}" "${variant[@]}"
+    cmp "$work/$mode/timeseries.csv" "$work/$mode-$build/timeseries.csv"
+    echo "$mode: byte-identical with the pair sum's $build build"
+  done
+done
 # different computations: identical files would mean an option is ignored
-for pair in "double-gather float-gather" "double-gather double-symmetric" "float-gather float-symmetric"; do
+for pair in "double-gather float-gather" "double-gather double-symmetric" "float-gather float-symmetric" \
+  "double-gather double-switch-approaching"; do
   set -- $pair
   if cmp -s "$work/$1-t1/timeseries.csv" "$work/$2-t1/timeseries.csv"; then
     echo "$1 and $2 gave the same bits"; exit 1

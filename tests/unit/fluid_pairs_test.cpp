@@ -563,8 +563,8 @@ TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
   }
   // The same over ranges of every length (as SumMatchesTermByTermSumOverRangesOfEveryLength), with
   // and without a background pressure: full and partial groups, a range that starts at 0 and one
-  // that ends at n. In the AVX-512 build the one-fluid double gather is code of its own
-  // (own_phase_gather_avx512), and this is where its partial groups meet the general sum's.
+  // that ends at n. (In the AVX-512 build the gather is code of its own, gather_avx512; its bits
+  // against the other builds' are tests/cli/determinism.sh's.)
   const std::vector<CandidateRange> ranges{{0, 9},   {9, 9},   {10, 11}, {11, 18},
                                            {18, 26}, {26, 42}, {41, 61}};
   for (const int phase : {0, 1})

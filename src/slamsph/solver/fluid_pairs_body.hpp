@@ -1,8 +1,8 @@
 // The pair sum's body (included by fluid_pairs.cpp once per instruction-set build, inside a
 // namespace of its own; no include guard on purpose): the templates of the sum, and the four
 // entry points gather() and symmetric() in double and float. The includer defines
-// SLAMSPH_PAIR_AVX512 for the AVX-512 build, which has the gather over one fluid's candidates
-// written out in AVX-512 vectors as well (gather_avx512).
+// SLAMSPH_PAIR_AVX512 for the AVX-512 build, whose gather form is written out in AVX-512 vectors
+// (gather_avx512).
 
 // Where a group's terms of the other particle b go (the symmetric form only).
 enum class Reactions { none, to_accumulators, to_lanes };
@@ -27,7 +27,7 @@ struct LaneWeightTables {
 
 #if defined(SLAMSPH_PAIR_AVX512)
 // AVX-512 vectors of the pair arithmetic's type: 8 lanes of double, 16 of float, with the few
-// operations the one-fluid gather below uses, each one IEEE operation as in the general sum.
+// operations the gather below uses, each one IEEE operation as in the compiled lane loop.
 template <typename Real>
 struct Avx512Lanes;
 
