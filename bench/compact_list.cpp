@@ -3,7 +3,7 @@
 // (docs/performance.md). A list of the neighbours alone needs about 4 groups instead of 7.5, but
 // its lanes are no longer contiguous: each group's fields come in by AVX-512 gathers. This driver
 // times, on one thread, for a particle of a square lattice (its 3 stencil rows of 27 candidates,
-// as in the bulk of the dam break) and for random clouds:
+// as in the bulk of the dam break) and for a random cloud (bench/pair_clouds.hpp):
 //   gather        the solver's pair sum (sum_fluid_pairs over the stencil's ranges)
 //   list + sum    the list built for the call (an AVX-512 compress of each group's near lanes),
 //                 then the listed neighbours summed 8 at a time with gathered fields
@@ -13,6 +13,7 @@
 // rounding only (checked: 1e-12 of the sum of the terms' magnitudes). JSON lines, medians of 5.
 // Needs AVX-512 (it says so and stops where the machine has none). (The zero-masked forms of the
 // intrinsics, all lanes: GCC 12 warns of the plain ones' undefined sources.)
+#include "pair_clouds.hpp"
 #include "slamsph/physics/kernel.hpp"
 #include "slamsph/solver/fluid_pairs.hpp"
 
@@ -23,12 +24,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
 namespace {
 
+using pair_bench::Cloud;
 using slamsph::CandidatePhases;
 using slamsph::CandidateRange;
 using slamsph::FluidPairConstants;
@@ -37,9 +38,6 @@ using slamsph::FluidPairParticle;
 using slamsph::FluidPairSums;
 using slamsph::Vec;
 using slamsph::WendlandC2;
-
-constexpr double dp = 0.0032;
-constexpr double smoothing_length = 1.5 * dp;
 
 // The candidates of `ranges` within `radius_squared` of x_a, in order, as indices into `list`
 // (room for the candidates + 8); returns how many.
@@ -152,45 +150,6 @@ listed_sum(const FluidPairFields<2>& fields, const FluidPairConstants& constants
   return sums;
 }
 
-struct Cloud {
-  std::vector<Vec<2>> position;
-  std::vector<CandidateRange> ranges;
-};
-
-// a at the centre of a lattice (spacing dp, h = 1.5 dp): 3 rows of 3 cells of 3 x 3 particles,
-// each row one range of 27, then padding far away (bench/pair_groups.cpp)
-Cloud lattice_cloud() {
-  Cloud cloud;
-  for (int row = 0; row < 3; ++row) {
-    const auto begin = static_cast<std::uint32_t>(cloud.position.size());
-    for (int cell = 0; cell < 3; ++cell)
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i)
-          cloud.position.push_back(
-              Vec<2>{{1.0 + (3 * cell + i - 4) * dp, 1.0 + (3 * row + j - 4) * dp}});
-    cloud.ranges.push_back({begin, static_cast<std::uint32_t>(cloud.position.size())});
-  }
-  for (int k = 0; k < 16; ++k)
-    cloud.position.push_back(Vec<2>{{5.0, 5.0}});
-  return cloud;
-}
-
-// n candidates uniformly within 1.3 x 2h of a, in ranges of 27
-Cloud random_cloud(int n) {
-  Cloud cloud;
-  std::mt19937 generator(9);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  const double reach = 1.3 * 2.0 * smoothing_length;
-  while (static_cast<int>(cloud.position.size()) < n) {
-    const double x = uniform(generator), y = uniform(generator);
-    if (x * x + y * y <= 1.0) cloud.position.push_back(Vec<2>{{1.0 + reach * x, 1.0 + reach * y}});
-  }
-  for (int begin = 0; begin < n; begin += 27)
-    cloud.ranges.push_back(
-        {static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(std::min(n, begin + 27))});
-  return cloud;
-}
-
 template <typename Call>
 double median_ns_per_call(long calls, Call&& call) {
   std::vector<double> seconds;
@@ -208,37 +167,11 @@ double median_ns_per_call(long calls, Call&& call) {
 // Returns false where the listed sum disagrees with the gather beyond rounding.
 bool measure(const std::string& label, const Cloud& cloud) {
   const std::size_t n = cloud.position.size();
-  std::mt19937 generator(11);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  std::vector<Vec<2>> velocity(n);
-  std::vector<double> density(n), inverse_density(n), pressure(n), phase(n, 0.0);
-  for (std::size_t b = 0; b < n; ++b) {
-    velocity[b] = Vec<2>{{0.01 * uniform(generator), 0.01 * uniform(generator)}};
-    density[b] = 1000.0 * (1.0 + 1e-3 * uniform(generator));
-    inverse_density[b] = 1.0 / density[b];
-    pressure[b] = 1000.0 * uniform(generator);
-  }
-  FluidPairFields<2> fields;
-  fields.position = cloud.position.data();
-  fields.velocity = velocity.data();
-  fields.density = density.data();
-  fields.inverse_density = inverse_density.data();
-  fields.pressure = pressure.data();
-  fields.phase_index = phase.data();
-  fields.count = n;
-  FluidPairConstants constants;
-  constants.own_mass = 1000.0 * dp * dp;
-  constants.other_mass = 1.2 * dp * dp;
-  constants.r_min = 0.1 * smoothing_length;
-  constants.eight_over_smoothing_length = 8.0 / smoothing_length;
-  constants.own_nu = constants.other_nu = 1e-3;
-  const WendlandC2<2> kernel(smoothing_length);
-  FluidPairParticle<2> particle;
-  particle.position = Vec<2>{{1.0, 1.0}};
-  particle.density = 1000.0;
-  particle.inverse_density = 1e-3;
-  particle.pressure = 10.0;
-  particle.nu = 1e-3;
+  const pair_bench::PairSumInputs<double> inputs(cloud);
+  const FluidPairFields<2>& fields = inputs.fields;
+  const FluidPairConstants& constants = inputs.constants;
+  const WendlandC2<2>& kernel = inputs.kernel;
+  FluidPairParticle<2> particle = inputs.particle;
   const int range_count = static_cast<int>(cloud.ranges.size());
   const double radius = 1.0001 * kernel.support_radius(); // the pair sum's skip radius
   std::vector<std::uint32_t> list(n + 8);
@@ -292,7 +225,9 @@ int main() {
     std::printf("bench_compact_list: this machine has no AVX-512, nothing to measure\n");
     return 0;
   }
-  bool agree = measure("lattice", lattice_cloud());
-  agree = measure("random, 1.3 x 2h, ranges of 27", random_cloud(4096)) && agree;
+  bool agree = measure("lattice", pair_bench::lattice_cloud());
+  agree = measure("random, within 1.3 x 2h, ranges of 27",
+                  pair_bench::random_cloud(4096, 0.0, 1.3, 27)) &&
+          agree;
   return agree ? 0 : 1;
 }
