@@ -431,10 +431,12 @@ def report(args, out, log):
     add("## CONV: P45 with air against resolution\n")
     missing = [dp for dp in ("0.0033", "0.0025") if dp not in args.conv]
     if missing:
-        estimates = {"0.0033": "about 24 min", "0.0025": "about 55 min"}  # docs/performance.md
+        # the full P45 at dp 0.0033 took 8.4 min (docs/performance.md); dp 0.0025 has 1.74x the
+        # particles and 1.32x the steps
+        estimates = {"0.0033": "about 9 min", "0.0025": "about 20 min"}
         verb = "was" if len(missing) == 1 else "were"
         add(f"dp = {' and '.join(missing)} m of the spec's CONV set {verb} not run: at the measured "
-            "4.5 M fluid particle-steps/s (docs/performance.md) P45 with air takes "
+            "12-16 M fluid particle-steps/s (docs/performance.md) P45 with air takes "
             + " and ".join(f"{estimates[dp]} at dp = {dp}" for dp in missing)
             + " on 2 cores, beyond this session. "
             "`scripts/study.py --parts conv --conv 0.01,0.005,0.0033,0.0025` adds them.\n")
