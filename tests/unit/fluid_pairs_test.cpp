@@ -527,6 +527,16 @@ std::vector<std::uint64_t> symmetric_bits(const Cloud& c, CandidatePhases candid
   return bits;
 }
 
+// make_cloud(n, seed) with every particle of the one fluid `phase`.
+Cloud one_fluid_cloud(std::size_t n, unsigned seed, int phase) {
+  Cloud c = make_cloud(n, seed);
+  for (std::size_t i = 0; i < c.position.size(); ++i) {
+    c.phase_index[i] = phase;
+    c.nu[i] = c.alpha[i] * nu_per_alpha(phase);
+  }
+  return c;
+}
+
 } // namespace
 
 TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
@@ -536,11 +546,7 @@ TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
   // both precisions, gathered and symmetric, with and without the approaching-only viscosity, nu
   // per particle or per phase.
   for (const int phase : {0, 1}) {
-    Cloud c = make_cloud(61, 41);
-    for (std::size_t i = 0; i < c.position.size(); ++i) {
-      c.phase_index[i] = phase;
-      c.nu[i] = c.alpha[i] * nu_per_alpha(phase);
-    }
+    const Cloud c = one_fluid_cloud(61, 41, phase);
     for (const bool approaching_only : {false, true})
       for (const bool per_phase_nu : {false, true}) {
         EXPECT_EQ(
@@ -569,11 +575,7 @@ TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
                                            {18, 26}, {26, 42}, {41, 61}};
   for (const int phase : {0, 1})
     for (const double background_pressure : {0.0, 2.0e3}) {
-      Cloud c = make_cloud(61, 43);
-      for (std::size_t i = 0; i < c.position.size(); ++i) {
-        c.phase_index[i] = phase;
-        c.nu[i] = c.alpha[i] * nu_per_alpha(phase);
-      }
+      const Cloud c = one_fluid_cloud(61, 43, phase);
       for (const bool approaching_only : {false, true})
         for (const bool per_phase_nu : {false, true}) {
           EXPECT_EQ(gathered_bits<double>(c, CandidatePhases::own_only, approaching_only,

@@ -10,9 +10,10 @@
 #include <type_traits>
 
 // The sum (fluid_pairs_body.hpp) is built three times on x86-64 with GCC: for x86-64-v4
-// (AVX-512), v3 (AVX2) and the baseline (SSE2). The AVX-512 build tests whether a group has a
-// candidate within reach by comparing all its lanes at once, as one mask (the same test with
-// AVX2's movemask measured no gain over the minimum, docs/performance.md). Each call takes the
+// (AVX-512), v3 (AVX2) and the baseline (SSE2). The AVX-512 build has its gather form written
+// out in vectors (gather_avx512), whose test of whether a group has a candidate within reach
+// compares all its lanes at once, as one mask (the same test with AVX2's movemask measured no
+// gain over the minimum, docs/performance.md). Each call takes the
 // best build the machine has. The whole build uses -ffp-contract=off, so every build rounds each
 // operation alike and all give the same bits; their skip tests decide alike (docs/performance.md).
 // (-DSLAMSPH_NO_PAIR_CLONES builds the baseline alone, to compare; so do other compilers.)

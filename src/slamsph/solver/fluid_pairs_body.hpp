@@ -25,6 +25,14 @@ struct LaneWeightTables {
   alignas(64) static constexpr std::array<Real, 2 * lanes> to = make(Real(1), Real(0));
 };
 
+// The radius of the skip test, squared: 2h (1 + 1e-4), the margin that fluid_pair_sum_of's
+// any_near explains. Every build's test must use this one value, or their bits would differ.
+template <int Dim>
+inline double skip_radius_squared_of(const WendlandC2<Dim>& kernel) {
+  const double skip_radius = 1.0001 * kernel.support_radius();
+  return skip_radius * skip_radius;
+}
+
 #if defined(SLAMSPH_PAIR_AVX512)
 // AVX-512 vectors of the pair arithmetic's type: 8 lanes of double, 16 of float, with the few
 // operations the gather below uses, each one IEEE operation as in the compiled lane loop.
@@ -202,8 +210,7 @@ FluidPairSums<2> gather_avx512(const FluidPairFields<2, Real>& fields,
   const V minus_eight_over_h = L::set(-Real(constants.eight_over_smoothing_length));
   const V half_inverse_h = L::set(Real(kernel.half_inverse_smoothing_length));
   const V gradient_normalisation = L::set(Real(kernel.gradient_normalisation));
-  const double skip_radius = 1.0001 * kernel.support_radius(); // as any_near below
-  const __m512d skip_radius_squared = _mm512_set1_pd(skip_radius * skip_radius);
+  const __m512d skip_radius_squared = _mm512_set1_pd(skip_radius_squared_of(kernel));
   V acceleration_x = zero, acceleration_y = zero, density_rate = zero;
 
   // `weight` is the lanes' 1 or 0 (a range's last group), or null for a full group
@@ -427,7 +434,8 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
                                      ReactionsTo<Reactions::none>>;
 
   // Whether any of the candidates in lanes [lane_first, lane_end) of the group that starts at
-  // `group` lies within 2h (1 + 1e-4) of a, by x_ab in double as the pair terms form it. In the
+  // `group` lies within 2h (1 + 1e-4) of a, by x_ab in double as the pair terms form it (the
+  // minimum over the lanes; the AVX-512 build's gather_avx512 compares them as one mask). In the
   // gather form a group with none is skipped: it adds exactly nothing (its other lanes, the
   // padding of a range's last group, are weighted 0). Beyond that radius the kernel's s = 1 -
   // r/(2h) is negative in every lane, in double and in float (r, rounded to Real, and r/(2h) are
@@ -438,36 +446,11 @@ fluid_pair_sum_of(const FluidPairFields<Dim, Real>& fields, const FluidPairConst
   // groups of 16, whose ranges start after a, 4 %: too few to pay for the test
   // (docs/performance.md).
   constexpr bool skip_far_groups = !Symmetric;
-  const double skip_radius = 1.0001 * kernel.support_radius();
-  const double skip_radius_squared = skip_radius * skip_radius;
+  const double skip_radius_squared = skip_radius_squared_of(kernel);
   const auto any_near = [&](std::size_t group, int lane_first, int lane_end)
       __attribute__((always_inline)) {
     if constexpr (!skip_far_groups) {
       return true;
-#if defined(SLAMSPH_PAIR_AVX512)
-    } else if constexpr (Dim == 2) {
-      // AVX-512: the lanes' comparisons r^2 < radius^2 as one mask, tested at once. The same
-      // decision as the minimum over the lanes below, with a shorter chain to the branch (the
-      // minimum is a tree of three shuffles and minima, then a compare).
-      const __m512d radius_squared = _mm512_set1_pd(skip_radius_squared);
-      const __m512d x_of_a = _mm512_set1_pd(x_a[0]), y_of_a = _mm512_set1_pd(x_a[1]);
-      const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
-      const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
-      unsigned near = 0;
-      for (int eight = 0; eight < lanes; eight += 8) { // (16 lanes in float: twice)
-        const double* xy = position[group + static_cast<std::size_t>(eight)].c.data();
-        const __m512d low = _mm512_loadu_pd(xy), high = _mm512_loadu_pd(xy + 8);
-        const __m512d x_ab = _mm512_sub_pd(x_of_a, _mm512_permutex2var_pd(low, even, high));
-        const __m512d y_ab = _mm512_sub_pd(y_of_a, _mm512_permutex2var_pd(low, odd, high));
-        const __m512d r_squared =
-            _mm512_add_pd(_mm512_mul_pd(x_ab, x_ab), _mm512_mul_pd(y_ab, y_ab));
-        near |= static_cast<unsigned>(_mm512_cmp_pd_mask(r_squared, radius_squared, _CMP_LT_OQ))
-                << eight;
-      }
-      constexpr unsigned all_lanes = (1u << lanes) - 1u;
-      const unsigned own_lanes = (all_lanes << lane_first) & (all_lanes >> (lanes - lane_end));
-      return (near & own_lanes) != 0;
-#endif
     } else {
       double closest_squared = std::numeric_limits<double>::infinity();
       // (clang, which builds only the fuzz target, does not vectorise this minimum and says so;
