@@ -16,6 +16,7 @@ printf '%s' "$good" > good.toml
 printf '[plate]\nwidth = = 1\n' > syntax.toml
 printf '[plate]\nwidht = 0.45\n' > unknown.toml
 printf '[plate]\nwidth = "wide"\n' > type.toml
+printf '[physics]\npair_precision = "float"\n' > retired.toml
 
 expect() { # expect NAME PATTERN -- command...
   local name=$1 pattern=$2; shift 3
@@ -37,6 +38,8 @@ expect plate-outside-tank "does not fit" -- "$slamsph" check good.toml --set tan
 expect plate-above-lid "above the lid" -- "$slamsph" check good.toml --set plate.drop_height=0.7
 expect negative-drop "plate.drop_height" -- "$slamsph" check good.toml --set plate.drop_height=-0.1
 expect set-unknown-key "did you mean" -- "$slamsph" check good.toml --set plate.wdth=1
+expect retired-key "retired.toml:2:.*'physics.pair_precision' was removed.*as fast" -- "$slamsph" check retired.toml
+expect set-retired-key "'physics.pair_sum' was removed.*as fast" -- "$slamsph" check good.toml --set physics.pair_sum=symmetric
 expect set-bad-value "is not a number" -- "$slamsph" check good.toml --set plate.width=abc
 expect run-refuses-bad-input "resolution.dp" -- "$slamsph" run good.toml --set resolution.dp=-1 --out run
 [ -e run/timeseries.csv ] && { echo "FAIL a refused run wrote output"; failures=$((failures + 1)); }

@@ -148,6 +148,8 @@ void load_table(Case& c, const toml::table& table, const std::string& prefix,
       continue;
     }
     const KeySpec* spec = find_key(dotted);
+    if (const char* reason = retired_key_reason(dotted); !spec && reason)
+      throw CaseError(fmt::format("{}: key '{}' was removed: {}", where, dotted, reason));
     if (!spec)
       throw CaseError(fmt::format("{}: unknown key '{}' (did you mean '{}'?)", where, dotted,
                                   nearest_key(dotted)));
@@ -170,6 +172,8 @@ void apply_override(Case& c, const std::string& text) {
   const std::string value = trim(text.substr(equals + 1));
   const std::string where = fmt::format("--set {}", text);
   const KeySpec* spec = find_key(key);
+  if (const char* reason = retired_key_reason(key); !spec && reason)
+    throw CaseError(fmt::format("{}: key '{}' was removed: {}", where, key, reason));
   if (!spec)
     throw CaseError(
         fmt::format("{}: unknown key '{}' (did you mean '{}'?)", where, key, nearest_key(key)));

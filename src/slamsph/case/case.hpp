@@ -69,8 +69,6 @@ struct Case {
   double switch_decay = 0.2;             // tau = h / (decay c)
   double epsilon = 0.08;                 // interface-term coefficient
   std::string viscosity = "all";         // all | approaching
-  std::string pair_precision = "double"; // double | float: the fluid pair sum's arithmetic (C25)
-  std::string pair_sum = "gather";       // gather | symmetric: each pair twice or once (C26)
   bool air_wall_viscosity = true;        // boundary viscosity on air particles (false: free slip)
   bool water_wall_viscosity = true;      // boundary viscosity on water particles (false: free slip)
   double boundary_coefficient = 0.02;    // B_ak = coefficient c_a^2 / (m_a + m_k)

@@ -115,20 +115,6 @@ const std::vector<KeySpec>& schema_table() {
        "all: viscosity on every pair; approaching: only where v_ab . x_ab < 0 (method.md A5).",
        nullptr,
        {"all", "approaching"}},
-      {"physics.pair_precision",
-       &Case::pair_precision,
-       "-",
-       "Arithmetic of the fluid-fluid pair sum: double, or float (x_ab formed in double and "
-       "every state kept in double; twice the SIMD lanes) (docs/method.md C25).",
-       nullptr,
-       {"double", "float"}},
-      {"physics.pair_sum",
-       &Case::pair_sum,
-       "-",
-       "Evaluation of the fluid-fluid pairs: gather (each pair from both particles) or symmetric "
-       "(each pair once, with equal and opposite terms; half the pair work) (docs/method.md C26).",
-       nullptr,
-       {"gather", "symmetric"}},
       {"physics.air_wall_viscosity", &Case::air_wall_viscosity, "-",
        "Boundary viscosity (method.md §1.7) on air particles; false: air slips freely along "
        "solids (the boundary force still holds it off), water keeps its boundary viscosity "
@@ -225,6 +211,26 @@ std::span<const KeySpec> case_schema() {
 const KeySpec* find_key(const std::string& dotted_name) {
   for (const auto& spec : schema_table())
     if (dotted_name == spec.name) return &spec;
+  return nullptr;
+}
+
+const char* retired_key_reason(const std::string& dotted_name) {
+  // Keys of options that were measured, found not to pay for their code, and removed
+  // (docs/method.md C25, C26).
+  struct RetiredKey {
+    const char* name;
+    const char* reason;
+  };
+  static constexpr RetiredKey retired[] = {
+      {"physics.pair_precision",
+       "the single-precision pair sum was removed because the default (double) is as fast "
+       "(docs/method.md C25); delete the key"},
+      {"physics.pair_sum",
+       "the symmetric pair sum was removed because the default (gather) is as fast "
+       "(docs/method.md C26); delete the key"},
+  };
+  for (const RetiredKey& key : retired)
+    if (dotted_name == key.name) return key.reason;
   return nullptr;
 }
 

@@ -25,6 +25,8 @@ struct KeySpec {
 
 std::span<const KeySpec> case_schema();
 const KeySpec* find_key(const std::string& dotted_name);
+/// Why a key that was removed no longer exists, or null for any other name.
+const char* retired_key_reason(const std::string& dotted_name);
 /// The valid key nearest to a misspelt one (by edit distance), for "did you mean".
 std::string nearest_key(const std::string& dotted_name);
 
