@@ -37,6 +37,10 @@ add_library(slamsph_core STATIC
   src/slamsph/case/case_schema.cpp
   src/slamsph/scene/scene.cpp
   src/slamsph/solver/solver.cpp
+  src/slamsph/solver/pressure_pass.cpp
+  src/slamsph/solver/fluid_rates.cpp
+  src/slamsph/solver/wall_reactions.cpp
+  src/slamsph/solver/state_checks.cpp
   src/slamsph/solver/fluid_pairs.cpp
   src/slamsph/solver/run.cpp
   src/slamsph/observe/observers.cpp

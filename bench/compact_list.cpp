@@ -167,7 +167,7 @@ double median_ns_per_call(long calls, Call&& call) {
 // Returns false where the listed sum disagrees with the gather beyond rounding.
 bool measure(const std::string& label, const Cloud& cloud) {
   const std::size_t n = cloud.position.size();
-  const pair_bench::PairSumInputs<double> inputs(cloud);
+  const pair_bench::PairSumInputs inputs(cloud);
   const FluidPairFields<2>& fields = inputs.fields;
   const FluidPairConstants& constants = inputs.constants;
   const WendlandC2<2>& kernel = inputs.kernel;
@@ -212,8 +212,8 @@ bool measure(const std::string& label, const Cloud& cloud) {
   std::printf("{\"case\": \"%s\", \"candidates\": %zu, \"neighbours\": %d, \"pair_sum_build\": "
               "\"%s\", \"gather_ns\": %.1f, \"list_and_sum_ns\": %.1f, \"listed_sum_ns\": %.1f, "
               "\"sums_agree\": %s}%s\n",
-              label.c_str(), n, listed, slamsph::pair_sum_build(), gather_ns, list_and_sum_ns,
-              listed_ns, same_sums ? "true" : "false", sink == 42.0 ? " " : "");
+              label.c_str(), n, listed, slamsph::name_of(slamsph::pair_build_in_use()), gather_ns,
+              list_and_sum_ns, listed_ns, same_sums ? "true" : "false", sink == 42.0 ? " " : "");
   std::fflush(stdout);
   return same_sums;
 }

@@ -6,7 +6,7 @@
 //   bench_dambreak [--only dambreak|p45] [--repeats N] [--scale S]   (S scales the step counts)
 //   bench_dambreak --sizes [--repeats N]   the dam break at ~10 k, 49 k, 195 k, 1 M and 2 M
 //   --set key=value (repeatable) adds a case override to every run, e.g.
-//   --set physics.pair_precision=float --set physics.pair_sum=symmetric
+//   --set physics.viscosity=approaching
 #include "slamsph/case/case.hpp"
 #include "slamsph/solver/solver.hpp"
 
@@ -185,16 +185,14 @@ void run_once(const BenchCase& bench, const std::vector<std::string>& extra_over
   const double fluid_rate = static_cast<double>(fluid) * steps / seconds;
   const double pair_rate =
       (pairs.fluid_fluid + pairs.fluid_solid + pairs.solid_fluid) * steps / seconds;
-  std::printf("{\"case\": \"%s\", \"dp\": %g, \"pair_precision\": \"%s\", \"pair_sum\": \"%s\", "
-              "\"threads\": %d, "
+  std::printf("{\"case\": \"%s\", \"dp\": %g, \"threads\": %d, "
               "\"fluid_particles\": %zu, "
               "\"particles\": %zu, \"steps\": %d, \"wall_seconds\": %.3f, "
               "\"fluid_particle_steps_per_second\": %.4g, \"pair_interactions_per_second\": %.4g, "
               "\"mean_fluid_neighbours\": %.2f, \"mean_solid_neighbours_of_fluid\": %.2f, "
               "\"bytes_per_particle\": %.1f}\n",
-              bench.label.c_str(), c.dp, c.pair_precision.c_str(), c.pair_sum.c_str(),
-              omp_get_max_threads(), fluid, total, steps, seconds, fluid_rate, pair_rate,
-              pairs.fluid_fluid / static_cast<double>(fluid),
+              bench.label.c_str(), c.dp, omp_get_max_threads(), fluid, total, steps, seconds,
+              fluid_rate, pair_rate, pairs.fluid_fluid / static_cast<double>(fluid),
               pairs.fluid_solid / static_cast<double>(fluid),
               peak_bytes / static_cast<double>(total));
   std::fflush(stdout);

@@ -64,11 +64,10 @@ inline Cloud lattice_cloud() {
 
 // The pair sum's inputs over a cloud: water-like fields drawn at random (fixed seed), one fluid,
 // and particle a at the cloud's centre.
-template <typename Real>
 struct PairSumInputs {
-  std::vector<slamsph::PairVelocity<2, Real>> velocity;
-  std::vector<Real> density, inverse_density, pressure, phase;
-  slamsph::FluidPairFields<2, Real> fields;
+  std::vector<Vec<2>> velocity;
+  std::vector<double> density, inverse_density, pressure, phase;
+  slamsph::FluidPairFields<2> fields;
   slamsph::FluidPairConstants constants;
   slamsph::WendlandC2<2> kernel{smoothing_length};
   slamsph::FluidPairParticle<2> particle;
@@ -79,15 +78,15 @@ struct PairSumInputs {
     density.resize(n);
     inverse_density.resize(n);
     pressure.resize(n);
-    phase.assign(n, Real(0));
+    phase.assign(n, 0.0);
     std::mt19937 generator(11);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
     for (std::size_t b = 0; b < n; ++b) {
-      velocity[b][0] = Real(0.01 * uniform(generator));
-      velocity[b][1] = Real(0.01 * uniform(generator));
-      density[b] = Real(1000.0 * (1.0 + 1e-3 * uniform(generator)));
-      inverse_density[b] = Real(1) / density[b];
-      pressure[b] = Real(1000.0 * uniform(generator));
+      velocity[b][0] = 0.01 * uniform(generator);
+      velocity[b][1] = 0.01 * uniform(generator);
+      density[b] = 1000.0 * (1.0 + 1e-3 * uniform(generator));
+      inverse_density[b] = 1.0 / density[b];
+      pressure[b] = 1000.0 * uniform(generator);
     }
     fields.position = cloud.position.data();
     fields.velocity = velocity.data();
@@ -100,7 +99,7 @@ struct PairSumInputs {
     constants.other_mass = 1.2 * dp * dp;
     constants.r_min = 0.1 * smoothing_length;
     constants.eight_over_smoothing_length = 8.0 / smoothing_length;
-    constants.own_nu = constants.other_nu = double(Real(1e-3));
+    constants.own_nu = constants.other_nu = 1e-3;
     particle.position = Vec<2>{{1.0, 1.0}};
     particle.density = 1000.0;
     particle.inverse_density = 1e-3;

@@ -9,8 +9,9 @@
 //   far, ranges of 27    every candidate beyond the support: the skip tests alone
 //   lattice              a particle of a square lattice (spacing dp, h = 1.5 dp) and its 3
 //                        stencil rows of 27, as in the bulk of the dam break
-// Double and float gather. One JSON line per case: ns per call, per group and per candidate,
-// median of 5. No assertions: figures only.
+// Each build of the pair engine this machine runs (the compiled lane loop for the baseline and
+// AVX2, the AVX-512 vector type). One JSON line per case: ns per call, per group and per
+// candidate, median of 5. No assertions: figures only.
 #include "pair_clouds.hpp"
 #include "slamsph/solver/fluid_pairs.hpp"
 
@@ -27,15 +28,14 @@ using pair_bench::Cloud;
 using slamsph::CandidatePhases;
 using slamsph::CandidateRange;
 
-template <typename Real>
-void measure(const std::string& label, const Cloud& cloud) {
-  const pair_bench::PairSumInputs<Real> inputs(cloud);
+void measure(slamsph::PairBuild build, const std::string& label, const Cloud& cloud) {
+  const pair_bench::PairSumInputs inputs(cloud);
   const auto& fields = inputs.fields;
   const auto& constants = inputs.constants;
   const auto& kernel = inputs.kernel;
   slamsph::FluidPairParticle<2> particle = inputs.particle;
 
-  constexpr int lanes = slamsph::pair_lanes_of<Real>;
+  constexpr int lanes = slamsph::pair_lanes;
   long groups = 0, candidates = 0;
   for (const CandidateRange& range : cloud.ranges) {
     groups += (range.end - range.begin + lanes - 1) / lanes;
@@ -49,7 +49,7 @@ void measure(const std::string& label, const Cloud& cloud) {
     for (long call = 0; call < calls; ++call) {
       particle.velocity[0] = 1e-12 * static_cast<double>(call & 7); // a new sum every call
       sink +=
-          slamsph::sum_fluid_pairs(fields, constants, kernel, particle, cloud.ranges.data(),
+          slamsph::sum_fluid_pairs(build, fields, constants, kernel, particle, cloud.ranges.data(),
                                    static_cast<int>(cloud.ranges.size()), CandidatePhases::own_only)
               .density_rate;
     }
@@ -58,11 +58,11 @@ void measure(const std::string& label, const Cloud& cloud) {
   }
   std::sort(seconds.begin(), seconds.end());
   const double ns_per_call = seconds[2] * 1e9 / static_cast<double>(calls);
-  std::printf("{\"case\": \"%s\", \"pair_precision\": \"%s\", \"build\": \"%s\", \"lanes\": %d, "
+  std::printf("{\"case\": \"%s\", \"build\": \"%s\", \"lanes\": %d, "
               "\"groups_per_call\": %ld, \"ns_per_call\": %.1f, \"ns_per_group\": %.2f, "
               "\"ns_per_candidate\": %.3f}%s\n",
-              label.c_str(), sizeof(Real) == 8 ? "double" : "float", slamsph::pair_sum_build(),
-              lanes, groups, ns_per_call, ns_per_call / static_cast<double>(groups),
+              label.c_str(), slamsph::name_of(build), lanes, groups, ns_per_call,
+              ns_per_call / static_cast<double>(groups),
               ns_per_call / static_cast<double>(candidates), sink == 42.0 ? " " : "");
   std::fflush(stdout);
 }
@@ -78,15 +78,12 @@ int main() {
   const Cloud near_27 = random_cloud(n, 0.0, 0.95, 27);
   const Cloud far_27 = random_cloud(n, 1.05, 1.5, 27);
   const Cloud lattice = lattice_cloud();
-  measure<double>("near, one range", near_one);
-  measure<double>("near, ranges of 32", near_32);
-  measure<double>("near, ranges of 27", near_27);
-  measure<double>("far, ranges of 27", far_27);
-  measure<double>("lattice", lattice);
-  measure<float>("near, one range", near_one);
-  measure<float>("near, ranges of 32", near_32);
-  measure<float>("near, ranges of 27", near_27);
-  measure<float>("far, ranges of 27", far_27);
-  measure<float>("lattice", lattice);
+  for (const slamsph::PairBuild build : slamsph::pair_builds_available()) {
+    measure(build, "near, one range", near_one);
+    measure(build, "near, ranges of 32", near_32);
+    measure(build, "near, ranges of 27", near_27);
+    measure(build, "far, ranges of 27", far_27);
+    measure(build, "lattice", lattice);
+  }
   return 0;
 }

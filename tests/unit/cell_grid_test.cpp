@@ -1,7 +1,5 @@
 // CellGrid (neighbors/cell_grid.hpp): the stencil ranges of the gather pair sum hold every
-// neighbour within 2h once, and the half stencil of the symmetric pair sum (docs/method.md C26)
-// visits every pair within 2h exactly once, from its lower index; the sort is the one stable sort
-// by cell on any number of threads.
+// neighbour within 2h once; the sort is the one stable sort by cell on any number of threads.
 #include "slamsph/neighbors/cell_grid.hpp"
 
 #include <gtest/gtest.h>
@@ -73,50 +71,6 @@ TEST(CellGrid, StencilRangesHoldEveryNeighbourOnce) {
       }
     }
   }
-}
-
-TEST(CellGrid, HalfStencilVisitsEveryPairOnceFromItsLowerIndex) {
-  for (const unsigned seed : {3u, 5u}) {
-    const SortedCloud cloud = make_sorted_cloud(seed);
-    const auto n = static_cast<std::uint32_t>(cloud.position.size());
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> visits;
-    for (std::uint32_t a = 0; a < n; ++a)
-      cloud.grid.for_each_forward_range(
-          cloud.position[a], a, [&](std::uint32_t begin, std::uint32_t end) {
-            ASSERT_LT(begin, end);
-            for (std::uint32_t b = begin; b < end; ++b) {
-              ASSERT_GT(b, a) << "a candidate before a";
-              if (within_support(cloud.position[a], cloud.position[b])) ++visits[{a, b}];
-            }
-          });
-    std::size_t pairs = 0;
-    for (std::uint32_t a = 0; a < n; ++a)
-      for (std::uint32_t b = a + 1; b < n; ++b)
-        if (within_support(cloud.position[a], cloud.position[b])) {
-          ++pairs;
-          const std::pair<std::uint32_t, std::uint32_t> pair{a, b};
-          ASSERT_EQ(visits[pair], 1) << "pair " << a << ", " << b;
-        }
-    EXPECT_EQ(visits.size(), pairs); // and no pair beyond the support was counted
-    EXPECT_GT(pairs, 10000u);        // the cloud is dense enough to test something
-  }
-}
-
-TEST(CellGrid, RowsPartitionTheSortedParticles) {
-  // rows in order, each the particles whose cell lies in that row, with the empty band's rows
-  // empty: what the symmetric pair sum's two passes rely on
-  const SortedCloud cloud = make_sorted_cloud(7);
-  const int rows = cloud.grid.row_count();
-  EXPECT_EQ(cloud.grid.row_begin(0), 0u);
-  EXPECT_EQ(cloud.grid.row_begin(rows), cloud.position.size());
-  int empty_rows = 0;
-  for (int row = 0; row < rows; ++row) {
-    ASSERT_LE(cloud.grid.row_begin(row), cloud.grid.row_begin(row + 1));
-    if (cloud.grid.row_begin(row) == cloud.grid.row_begin(row + 1)) ++empty_rows;
-    for (std::uint32_t a = cloud.grid.row_begin(row); a < cloud.grid.row_begin(row + 1); ++a)
-      ASSERT_EQ(cloud.grid.cell_coordinates(cloud.position[a])[1], row) << "particle " << a;
-  }
-  EXPECT_GE(empty_rows, 1);
 }
 
 TEST(CellGrid, SortIsTheStableSortByCellOnAnyNumberOfThreads) {

@@ -92,16 +92,15 @@ double momentum_scale(const Scene<2>& scene) {
 
 } // namespace
 
-// (viscosity on approaching pairs only, the symmetric pair sum of docs/method.md C26)
-class FreePatch : public ::testing::TestWithParam<std::pair<bool, bool>> {};
+// (viscosity on approaching pairs only)
+class FreePatch : public ::testing::TestWithParam<bool> {};
 
 TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
   SolverSettings<2> settings;
   settings.smoothing_length = 0.015;
   settings.boundary = {0.02, 0.015, 1.5e-5};
   settings.gravity = {0.0, 0.0};
-  settings.viscosity_approaching_only = GetParam().first;
-  settings.symmetric_pairs = GetParam().second;
+  settings.viscosity_approaching_only = GetParam();
   settings.acceleration_factor = 0.0;
   Solver<2> solver(free_patch(), settings);
   const Vec2 before = momentum(solver.scene());
@@ -117,42 +116,7 @@ TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
   EXPECT_GT(kinetic_change, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(ViscosityModesAndPairSums, FreePatch,
-                         ::testing::Values(std::pair{false, false}, std::pair{true, false},
-                                           std::pair{false, true}, std::pair{true, true}));
-
-TEST(PairSums, SymmetricGivesTheGatheredRatesOfEveryParticle) {
-  // Water, air, tank and plate close together with random velocities, in double: the symmetric
-  // form (docs/method.md C26) evaluates bit for bit the same terms as the gather form, in another
-  // order, so every particle's rates agree to the rounding of its sum. A pair missed or counted
-  // twice moves a rate by a whole term, of the order of the rate itself.
-  const Case c = plate_near_water();
-  Scene<2> scene = with_random_fluid_velocities(build_scene(c), 11);
-  SolverSettings<2> settings = solver_settings(c);
-  Solver<2> gathered(scene, settings);
-  settings.symmetric_pairs = true;
-  Solver<2> symmetric(std::move(scene), settings);
-  gathered.evaluate_rates();
-  symmetric.evaluate_rates();
-  const auto& g = gathered.scene().fluid;
-  const auto& s = symmetric.scene().fluid;
-  ASSERT_EQ(g.size(), s.size());
-  double largest_acceleration = 0.0, largest_density_rate = 0.0;
-  for (std::size_t a = 0; a < g.size(); ++a) {
-    largest_acceleration = std::max(largest_acceleration, norm(g.acceleration[a]));
-    largest_density_rate = std::max(largest_density_rate, std::abs(g.density_rate[a]));
-  }
-  ASSERT_GT(largest_acceleration, 1.0);
-  ASSERT_GT(largest_density_rate, 1.0);
-  // ~30 additions of 1.1e-16 on terms up to 1e3 times the net rate: 1e-11 of the largest rate
-  for (std::size_t a = 0; a < g.size(); ++a) {
-    ASSERT_EQ(g.position[a], s.position[a]) << "the two solvers sorted alike";
-    EXPECT_LT(norm(g.acceleration[a] - s.acceleration[a]), 1e-11 * largest_acceleration)
-        << "particle " << a;
-    EXPECT_LT(std::abs(g.density_rate[a] - s.density_rate[a]), 1e-11 * largest_density_rate)
-        << "particle " << a;
-  }
-}
+INSTANTIATE_TEST_SUITE_P(ViscosityModes, FreePatch, ::testing::Values(false, true));
 
 // (air_wall_viscosity, water_wall_viscosity)
 class FluidSolid : public ::testing::TestWithParam<std::pair<bool, bool>> {};

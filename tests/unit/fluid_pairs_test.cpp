@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
-#include <type_traits>
 #include <vector>
 
 using namespace slamsph;
@@ -60,6 +59,12 @@ FluidPairParticle<2> pair_particle_of(const Cloud& c, std::size_t a) {
   return {c.position[a],        c.velocity[a], c.density[a],
           c.inverse_density[a], c.pressure[a], c.alpha[a] * h * sound_speed[phase_a] / 8.0,
           c.phase_index[a]};
+}
+
+// The pair sum's fields over cloud c (nu per particle).
+FluidPairFields<2> pair_fields_of(const Cloud& c) {
+  return {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
+          c.pressure.data(), c.nu.data(),       c.phase_index.data(), c.position.size()};
 }
 
 FluidPairConstants constants_for(int phase, bool approaching_only,
@@ -150,59 +155,28 @@ Reference reference_sum(const Cloud& c, std::size_t a, const std::vector<Candida
   return sum;
 }
 
-// The cloud's fields rounded to float, as the solver's single-precision mirrors hold them.
-struct SingleCloud {
-  std::vector<std::array<float, 2>> velocity;
-  std::vector<float> density, inverse_density, pressure, nu, phase_index;
-  explicit SingleCloud(const Cloud& c) {
-    for (std::size_t i = 0; i < c.position.size(); ++i) {
-      velocity.push_back(
-          {static_cast<float>(c.velocity[i][0]), static_cast<float>(c.velocity[i][1])});
-      density.push_back(static_cast<float>(c.density[i]));
-      inverse_density.push_back(static_cast<float>(c.inverse_density[i]));
-      pressure.push_back(static_cast<float>(c.pressure[i]));
-      // as the solver rounds it: float(alpha) float(h c / 8), in float
-      nu.push_back(static_cast<float>(c.alpha[i]) *
-                   static_cast<float>(nu_per_alpha(static_cast<int>(c.phase_index[i]))));
-      phase_index.push_back(static_cast<float>(c.phase_index[i]));
-    }
-  }
-};
-
-// The sum in double precision: a few roundings per term, summed in another order, are 1e-13 of
-// the sum of |terms|. In single precision (docs/method.md C25): about 20 roundings of the unit
-// roundoff 6e-8 per term (x_ab and every field rounded to float, then the arithmetic), and a few
-// more in each lane's running sum and in the tree that adds the lanes, so 3e-6 of the sum of
-// |terms| (measured: between 3e-7 and 3e-6 of it).
+// The sum of every build this machine runs: a few roundings per term, summed in another order,
+// are 1e-13 of the sum of |terms|.
 void expect_sums_match(const Cloud& c, const std::vector<CandidateRange>& ranges,
-                       bool approaching_only, double background_pressure = 0.0,
-                       bool single_precision = false) {
-  FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
-                            c.inverse_density.data(), c.pressure.data(), c.nu.data(),
-                            c.phase_index.data(),     c.position.size()};
-  const SingleCloud single(c);
-  FluidPairFields<2, float> single_fields{c.position.data(),         single.velocity.data(),
-                                          single.density.data(),     single.inverse_density.data(),
-                                          single.pressure.data(),    single.nu.data(),
-                                          single.phase_index.data(), c.position.size()};
-  const double tolerance = single_precision ? 3e-6 : 1e-13;
+                       bool approaching_only, double background_pressure = 0.0) {
+  const FluidPairFields<2> fields = pair_fields_of(c);
+  const double tolerance = 1e-13;
   const WendlandC2<2> kernel(h);
-  for (std::size_t a = 0; a < c.position.size(); ++a) {
-    const int phase_a = static_cast<int>(c.phase_index[a]);
-    const FluidPairParticle<2> particle = pair_particle_of(c, a);
-    const FluidPairConstants k = constants_for(phase_a, approaching_only, background_pressure);
-    const int count = static_cast<int>(ranges.size());
-    const FluidPairSums<2> sums =
-        single_precision ? sum_fluid_pairs(single_fields, k, kernel, particle, ranges.data(), count)
-                         : sum_fluid_pairs(fields, k, kernel, particle, ranges.data(), count);
-    const Reference expected = reference_sum(c, a, ranges, approaching_only, background_pressure);
-    EXPECT_NEAR(sums.density_rate, expected.density_rate, tolerance * expected.density_rate_scale)
-        << "particle " << a;
-    for (int d = 0; d < 2; ++d)
-      EXPECT_NEAR(sums.acceleration[d], expected.acceleration[d],
-                  tolerance * expected.acceleration_scale[d])
-          << "particle " << a << ", component " << d;
-  }
+  for (const PairBuild build : pair_builds_available())
+    for (std::size_t a = 0; a < c.position.size(); ++a) {
+      const int phase_a = static_cast<int>(c.phase_index[a]);
+      const FluidPairParticle<2> particle = pair_particle_of(c, a);
+      const FluidPairConstants k = constants_for(phase_a, approaching_only, background_pressure);
+      const FluidPairSums<2> sums = sum_fluid_pairs(build, fields, k, kernel, particle,
+                                                    ranges.data(), static_cast<int>(ranges.size()));
+      const Reference expected = reference_sum(c, a, ranges, approaching_only, background_pressure);
+      EXPECT_NEAR(sums.density_rate, expected.density_rate, tolerance * expected.density_rate_scale)
+          << name_of(build) << ", particle " << a;
+      for (int d = 0; d < 2; ++d)
+        EXPECT_NEAR(sums.acceleration[d], expected.acceleration[d],
+                    tolerance * expected.acceleration_scale[d])
+            << name_of(build) << ", particle " << a << ", component " << d;
+    }
 }
 
 } // namespace
@@ -232,20 +206,6 @@ TEST(FluidPairs, SumMatchesWithFewerParticlesThanLanes) {
   expect_sums_match(c, {{0, 2}, {2, 5}}, true);
 }
 
-TEST(FluidPairs, SinglePrecisionSumMatchesTermByTermSumInDouble) {
-  // 16 lanes: ranges of lengths 0, 1, 15, 16, 17 and 40, and clouds smaller than a group
-  const Cloud c = make_cloud(89, 17);
-  const std::vector<CandidateRange> ranges{{0, 15},  {15, 15}, {15, 16},
-                                           {16, 32}, {32, 49}, {49, 89}};
-  for (const bool approaching_only : {false, true}) {
-    expect_sums_match(c, ranges, approaching_only, 0.0, true);
-    expect_sums_match(c, ranges, approaching_only, 2.0e3, true);
-  }
-  const Cloud small = make_cloud(12, 19);
-  expect_sums_match(small, {{0, 12}}, false, 0.0, true);
-  expect_sums_match(small, {{0, 5}, {5, 12}}, true, 0.0, true);
-}
-
 TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {
   // a second cloud far away (> 2h) joined to the candidates leaves every sum bit-identical
   Cloud c = make_cloud(24, 3);
@@ -260,9 +220,7 @@ TEST(FluidPairs, CandidatesBeyondTheSupportAddNothing) {
     c.nu.push_back(far.nu[i]);
     c.phase_index.push_back(far.phase_index[i]);
   }
-  FluidPairFields<2> fields{c.position.data(),        c.velocity.data(), c.density.data(),
-                            c.inverse_density.data(), c.pressure.data(), c.nu.data(),
-                            c.phase_index.data(),     c.position.size()};
+  const FluidPairFields<2> fields = pair_fields_of(c);
   const WendlandC2<2> kernel(h);
   const std::vector<CandidateRange> near_only{{0, 24}}, with_far{{0, 48}};
   for (std::size_t a = 0; a < 24; ++a) {
@@ -299,158 +257,35 @@ TEST(FluidPairs, GroupsBeyondTheSupportAreSkippedAndNoOtherIs) {
       groups_beyond += beyond ? 1 : 0;
     }
   ASSERT_GT(groups_beyond, groups / 2) << "most groups must lie beyond the support";
-  for (const bool approaching_only : {false, true}) {
-    expect_sums_match(c, ranges, approaching_only);
-    expect_sums_match(c, ranges, approaching_only, 0.0, true);
-  }
-}
-
-namespace {
-
-// The cloud with every field but the positions rounded to float and back.
-Cloud rounded_to_float(const Cloud& c) {
-  Cloud rounded = c;
-  const auto round = [](double value) { return double(static_cast<float>(value)); };
-  for (std::size_t i = 0; i < c.position.size(); ++i) {
-    for (int d = 0; d < 2; ++d)
-      rounded.velocity[i][d] = round(c.velocity[i][d]);
-    rounded.density[i] = round(c.density[i]);
-    rounded.inverse_density[i] = round(c.inverse_density[i]);
-    rounded.pressure[i] = round(c.pressure[i]);
-    rounded.alpha[i] = round(c.alpha[i]);
-    rounded.nu[i] = rounded.alpha[i] * nu_per_alpha(static_cast<int>(c.phase_index[i]));
-  }
-  return rounded;
-}
-
-// The fields the pair sum reads of cloud c: the cloud's own in double, `single` (c rounded) in
-// float.
-template <typename Real>
-FluidPairFields<2, Real> pair_fields_of(const Cloud& c, const SingleCloud& single) {
-  const std::size_t n = c.position.size();
-  if constexpr (std::is_same_v<Real, float>)
-    return {c.position.data(),         single.velocity.data(),
-            single.density.data(),     single.inverse_density.data(),
-            single.pressure.data(),    single.nu.data(),
-            single.phase_index.data(), n};
-  else
-    return {c.position.data(), c.velocity.data(), c.density.data(),     c.inverse_density.data(),
-            c.pressure.data(), c.nu.data(),       c.phase_index.data(), n};
-}
-
-// The symmetric form (docs/method.md C26) over a whole cloud: each a takes the candidates after
-// it, split into two ranges, and the totals of every particle are compared with its own gathered
-// term-by-term sum over the whole cloud. write_everywhere false makes every partial group add b's
-// terms lane by lane, true lets them all add in place.
-template <typename Real>
-void expect_symmetric_sums_match(const Cloud& cloud, bool approaching_only, bool write_everywhere,
-                                 double background_pressure = 0.0) {
-  // In float the fields are those of the cloud rounded to float, and so is the reference: the
-  // rounding of the inputs alone can move a term with cancelling pressures (P_a close to -P_b)
-  // far more than its share of the sum of |terms|.
-  const Cloud c = std::is_same_v<Real, float> ? rounded_to_float(cloud) : cloud;
-  const std::size_t n = c.position.size();
-  const SingleCloud single(c);
-  FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
-  std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
-  std::vector<Real> density_rate(n);
-  FluidPairAccumulators<2, Real> accumulators{{acceleration[0].data(), acceleration[1].data()},
-                                              density_rate.data(),
-                                              0,
-                                              write_everywhere ? n : 0};
-  const WendlandC2<2> kernel(h);
-  for (std::size_t a = 0; a < n; ++a) {
-    const int phase_a = static_cast<int>(c.phase_index[a]);
-    const FluidPairParticle<2> particle = pair_particle_of(c, a);
-    const auto split = static_cast<std::uint32_t>((a + 1 + n) / 2 + a % 3);
-    const std::uint32_t middle = std::min<std::uint32_t>(split, static_cast<std::uint32_t>(n));
-    const std::vector<CandidateRange> ranges{{static_cast<std::uint32_t>(a + 1), middle},
-                                             {middle, static_cast<std::uint32_t>(n)}};
-    add_fluid_pairs_symmetric(fields, constants_for(phase_a, approaching_only, background_pressure),
-                              kernel, particle, a, ranges.data(), 2, accumulators);
-  }
-  // Double: a few roundings per term, as in the gathered sum, of the sum of |terms|. Float: about
-  // 20 roundings of 6e-8 per term (see expect_sums_match) and one per addition to the running
-  // total of b, which takes up to n terms one by one, of the sum of the terms' operands.
-  constexpr bool single_precision = std::is_same_v<Real, float>;
-  const double tolerance = single_precision ? (20.0 + double(n)) * 6e-8 : 1e-13;
-  const std::vector<CandidateRange> everything{{0, static_cast<std::uint32_t>(n)}};
-  for (std::size_t a = 0; a < n; ++a) {
-    const Reference expected =
-        reference_sum(c, a, everything, approaching_only, background_pressure);
-    const double density_rate_scale =
-        single_precision ? expected.density_rate_operand_scale : expected.density_rate_scale;
-    EXPECT_NEAR(density_rate[a], expected.density_rate, tolerance * density_rate_scale)
-        << "particle " << a;
-    for (int d = 0; d < 2; ++d) {
-      const double acceleration_scale = single_precision ? expected.acceleration_operand_scale[d]
-                                                         : expected.acceleration_scale[d];
-      EXPECT_NEAR(acceleration[static_cast<std::size_t>(d)][a], expected.acceleration[d],
-                  tolerance * acceleration_scale)
-          << "particle " << a << ", component " << d;
-    }
-  }
-}
-
-} // namespace
-
-TEST(FluidPairs, SymmetricSumGivesEveryParticleItsTermByTermSum) {
-  // ranges of every length from 0 to n - 1 and partial groups at every offset, in both lane widths
-  const Cloud c = make_cloud(61, 23);
   for (const bool approaching_only : {false, true})
-    for (const bool write_everywhere : {false, true}) {
-      expect_symmetric_sums_match<double>(c, approaching_only, write_everywhere);
-      expect_symmetric_sums_match<float>(c, approaching_only, write_everywhere);
-    }
-  expect_symmetric_sums_match<double>(c, false, true, 2.0e3);
-  expect_symmetric_sums_match<float>(c, false, false, 2.0e3);
-  const Cloud small = make_cloud(7, 29); // fewer particles than lanes
-  expect_symmetric_sums_match<double>(small, false, true);
-  expect_symmetric_sums_match<float>(small, true, false);
+    expect_sums_match(c, ranges, approaching_only);
 }
 
 namespace {
 
-// The sums of every particle of c, gathered and symmetric, with nu read per particle or, where
-// `per_phase` is set, selected from FluidPairConstants::own_nu and other_nu (fields.nu null).
-template <typename Real>
+// The sums of every particle of c, with nu read per particle or, where `per_phase` is set,
+// selected from FluidPairConstants::own_nu and other_nu (fields.nu null).
 std::vector<double> every_sum(const Cloud& c, bool per_phase) {
   const std::size_t n = c.position.size();
-  const SingleCloud single(c);
-  FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
+  FluidPairFields<2> fields = pair_fields_of(c);
   if (per_phase) fields.nu = nullptr;
-  // nu of a phase as the per-particle arrays hold it: in double alpha (h c / 8), in float
-  // float(alpha) float(h c / 8)
   const auto phase_nu = [&](int phase) {
     const double alpha = phase == 0 ? 0.5 : 0.3; // the cloud's alpha of each phase
-    return std::is_same_v<Real, float>
-               ? double(static_cast<float>(alpha) * static_cast<float>(nu_per_alpha(phase)))
-               : alpha * nu_per_alpha(phase);
+    return alpha * nu_per_alpha(phase);
   };
-  std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
-  std::vector<Real> density_rate(n);
-  const FluidPairAccumulators<2, Real> accumulators{
-      {acceleration[0].data(), acceleration[1].data()}, density_rate.data(), 0, n};
   const WendlandC2<2> kernel(h);
   const std::vector<CandidateRange> everything{{0, static_cast<std::uint32_t>(n)}};
   std::vector<double> sums;
   for (std::size_t a = 0; a < n; ++a) {
     const int phase_a = static_cast<int>(c.phase_index[a]);
-    const FluidPairParticle<2> particle = pair_particle_of(c, a);
     FluidPairConstants k = constants_for(phase_a, false);
     k.own_nu = phase_nu(phase_a);
     k.other_nu = phase_nu(1 - phase_a);
     const FluidPairSums<2> gathered =
-        sum_fluid_pairs(fields, k, kernel, particle, everything.data(), 1);
+        sum_fluid_pairs(fields, k, kernel, pair_particle_of(c, a), everything.data(), 1);
     sums.insert(sums.end(),
                 {gathered.acceleration[0], gathered.acceleration[1], gathered.density_rate});
-    const std::vector<CandidateRange> after_a{
-        {static_cast<std::uint32_t>(a + 1), static_cast<std::uint32_t>(n)}};
-    add_fluid_pairs_symmetric(fields, k, kernel, particle, a, after_a.data(), 1, accumulators);
   }
-  for (std::size_t a = 0; a < n; ++a)
-    sums.insert(sums.end(),
-                {double(acceleration[0][a]), double(acceleration[1][a]), double(density_rate[a])});
   return sums;
 }
 
@@ -466,23 +301,20 @@ TEST(FluidPairs, NuOfEachPhaseGivesTheBitsOfNuPerParticle) {
     c.alpha[i] = phase == 0 ? 0.5 : 0.3;
     c.nu[i] = c.alpha[i] * nu_per_alpha(phase);
   }
-  EXPECT_EQ(every_sum<double>(c, true), every_sum<double>(c, false));
-  EXPECT_EQ(every_sum<float>(c, true), every_sum<float>(c, false));
+  EXPECT_EQ(every_sum(c, true), every_sum(c, false));
 }
 
 namespace {
 
-// The gathered sums of every particle of c over the whole cloud, told `candidate_phases`, with nu
-// read per particle or (per_phase_nu) selected from the constants, as raw bits.
+// The sums of every particle of c over the whole cloud with `build`, told `candidate_phases`,
+// with nu read per particle or (per_phase_nu) selected from the constants, as raw bits.
 // (ranges: the candidates, all of c in one range where empty)
-template <typename Real>
-std::vector<std::uint64_t> gathered_bits(const Cloud& c, CandidatePhases candidate_phases,
-                                         bool approaching_only, bool per_phase_nu,
-                                         std::vector<CandidateRange> ranges = {},
-                                         double background_pressure = 0.0) {
+std::vector<std::uint64_t> sum_bits(PairBuild build, const Cloud& c,
+                                    CandidatePhases candidate_phases, bool approaching_only,
+                                    bool per_phase_nu, std::vector<CandidateRange> ranges = {},
+                                    double background_pressure = 0.0) {
   const std::size_t n = c.position.size();
-  const SingleCloud single(c);
-  FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
+  FluidPairFields<2> fields = pair_fields_of(c);
   if (per_phase_nu) fields.nu = nullptr;
   const WendlandC2<2> kernel(h);
   if (ranges.empty()) ranges = {{0, static_cast<std::uint32_t>(n)}};
@@ -493,37 +325,11 @@ std::vector<std::uint64_t> gathered_bits(const Cloud& c, CandidatePhases candida
     k.own_nu = 0.3 * nu_per_alpha(phase_a);
     k.other_nu = 0.3 * nu_per_alpha(1 - phase_a);
     const FluidPairSums<2> sums =
-        sum_fluid_pairs(fields, k, kernel, pair_particle_of(c, a), ranges.data(),
+        sum_fluid_pairs(build, fields, k, kernel, pair_particle_of(c, a), ranges.data(),
                         static_cast<int>(ranges.size()), candidate_phases);
     for (const double value : {sums.acceleration[0], sums.acceleration[1], sums.density_rate})
       bits.push_back(std::bit_cast<std::uint64_t>(value));
   }
-  return bits;
-}
-
-// The same with the symmetric form: each a over the candidates after it, the totals' bits.
-template <typename Real>
-std::vector<std::uint64_t> symmetric_bits(const Cloud& c, CandidatePhases candidate_phases,
-                                          bool approaching_only) {
-  const std::size_t n = c.position.size();
-  const SingleCloud single(c);
-  const FluidPairFields<2, Real> fields = pair_fields_of<Real>(c, single);
-  std::array<std::vector<Real>, 2> acceleration{std::vector<Real>(n), std::vector<Real>(n)};
-  std::vector<Real> density_rate(n);
-  const FluidPairAccumulators<2, Real> accumulators{
-      {acceleration[0].data(), acceleration[1].data()}, density_rate.data(), 0, n};
-  const WendlandC2<2> kernel(h);
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::vector<CandidateRange> after_a{
-        {static_cast<std::uint32_t>(a + 1), static_cast<std::uint32_t>(n)}};
-    add_fluid_pairs_symmetric(
-        fields, constants_for(static_cast<int>(c.phase_index[a]), approaching_only), kernel,
-        pair_particle_of(c, a), a, after_a.data(), 1, accumulators, candidate_phases);
-  }
-  std::vector<std::uint64_t> bits;
-  for (std::size_t a = 0; a < n; ++a)
-    for (const Real value : {acceleration[0][a], acceleration[1][a], density_rate[a]})
-      bits.push_back(std::bit_cast<std::uint64_t>(double(value)));
   return bits;
 }
 
@@ -543,57 +349,55 @@ TEST(FluidPairs, OneFluidStencilGivesTheBitsOfTheGeneralSum) {
   // Told that every candidate is of a's phase (a cell whose stencil holds one fluid), the sum
   // leaves out the unlike-phase terms (the interface term, the harmonic viscosity, the selects).
   // Over a cloud of one fluid, water and then air, it must give every bit of the general sum, in
-  // both precisions, gathered and symmetric, with and without the approaching-only viscosity, nu
-  // per particle or per phase.
-  for (const int phase : {0, 1}) {
-    const Cloud c = one_fluid_cloud(61, 41, phase);
-    for (const bool approaching_only : {false, true})
-      for (const bool per_phase_nu : {false, true}) {
-        EXPECT_EQ(
-            gathered_bits<double>(c, CandidatePhases::own_only, approaching_only, per_phase_nu),
-            gathered_bits<double>(c, CandidatePhases::any, approaching_only, per_phase_nu))
-            << "phase " << phase;
-        EXPECT_EQ(
-            gathered_bits<float>(c, CandidatePhases::own_only, approaching_only, per_phase_nu),
-            gathered_bits<float>(c, CandidatePhases::any, approaching_only, per_phase_nu))
-            << "phase " << phase;
-      }
-    for (const bool approaching_only : {false, true}) {
-      EXPECT_EQ(symmetric_bits<double>(c, CandidatePhases::own_only, approaching_only),
-                symmetric_bits<double>(c, CandidatePhases::any, approaching_only))
-          << "phase " << phase;
-      EXPECT_EQ(symmetric_bits<float>(c, CandidatePhases::own_only, approaching_only),
-                symmetric_bits<float>(c, CandidatePhases::any, approaching_only))
-          << "phase " << phase;
-    }
-  }
-  // The same over ranges of every length (as SumMatchesTermByTermSumOverRangesOfEveryLength), with
-  // and without a background pressure: full and partial groups, a range that starts at 0 and one
-  // that ends at n. (In the AVX-512 build the gather is code of its own, gather_avx512; its bits
-  // against the other builds' are tests/cli/determinism.sh's.)
+  // every build, with and without the approaching-only viscosity, nu per particle or per phase,
+  // over ranges of every length (full and partial groups, a range that starts at 0 and one that
+  // ends at n), with and without a background pressure.
   const std::vector<CandidateRange> ranges{{0, 9},   {9, 9},   {10, 11}, {11, 18},
                                            {18, 26}, {26, 42}, {41, 61}};
-  for (const int phase : {0, 1})
-    for (const double background_pressure : {0.0, 2.0e3}) {
-      const Cloud c = one_fluid_cloud(61, 43, phase);
-      for (const bool approaching_only : {false, true})
-        for (const bool per_phase_nu : {false, true}) {
-          EXPECT_EQ(gathered_bits<double>(c, CandidatePhases::own_only, approaching_only,
-                                          per_phase_nu, ranges, background_pressure),
-                    gathered_bits<double>(c, CandidatePhases::any, approaching_only, per_phase_nu,
-                                          ranges, background_pressure))
-              << "phase " << phase << ", P_bg " << background_pressure;
-          EXPECT_EQ(gathered_bits<float>(c, CandidatePhases::own_only, approaching_only,
-                                         per_phase_nu, ranges, background_pressure),
-                    gathered_bits<float>(c, CandidatePhases::any, approaching_only, per_phase_nu,
-                                         ranges, background_pressure))
-              << "phase " << phase << ", P_bg " << background_pressure;
-        }
-    }
+  for (const PairBuild build : pair_builds_available())
+    for (const int phase : {0, 1})
+      for (const double background_pressure : {0.0, 2.0e3}) {
+        const Cloud c = one_fluid_cloud(61, 43, phase);
+        for (const bool approaching_only : {false, true})
+          for (const bool per_phase_nu : {false, true}) {
+            EXPECT_EQ(sum_bits(build, c, CandidatePhases::own_only, approaching_only, per_phase_nu,
+                               ranges, background_pressure),
+                      sum_bits(build, c, CandidatePhases::any, approaching_only, per_phase_nu,
+                               ranges, background_pressure))
+                << name_of(build) << ", phase " << phase << ", P_bg " << background_pressure;
+          }
+      }
   // Over a cloud of both fluids the unlike-phase terms matter: the comparison above can fail.
   const Cloud mixed = make_cloud(61, 41);
-  EXPECT_NE(gathered_bits<double>(mixed, CandidatePhases::own_only, false, false),
-            gathered_bits<double>(mixed, CandidatePhases::any, false, false));
-  EXPECT_NE(symmetric_bits<float>(mixed, CandidatePhases::own_only, false),
-            symmetric_bits<float>(mixed, CandidatePhases::any, false));
+  EXPECT_NE(sum_bits(PairBuild::baseline, mixed, CandidatePhases::own_only, false, false),
+            sum_bits(PairBuild::baseline, mixed, CandidatePhases::any, false, false));
+}
+
+TEST(FluidPairs, EveryBuildGivesTheBitsOfTheBaseline) {
+  // The builds run one set of pair terms (physics/fluid_terms.hpp): the compiled lane loop for
+  // the baseline and AVX2, an AVX-512 vector type in the AVX-512 build. Each rounds every
+  // operation as the baseline does, so every sum has its bits, for every switch: two fluids,
+  // ranges of every length, with and without a background pressure, both viscosity forms, nu per
+  // particle or per phase, and fewer particles than lanes. (On a machine without AVX-512 this
+  // compares the builds it has; tests/cli/determinism.sh compares the runs' outputs.)
+  const std::vector<CandidateRange> ranges{{0, 9},   {9, 9},   {10, 11}, {11, 18},
+                                           {18, 26}, {26, 42}, {41, 61}};
+  const Cloud c = make_cloud(61, 47);
+  const Cloud small = make_cloud(5, 53);
+  const std::vector<PairBuild> builds = pair_builds_available();
+  ASSERT_EQ(builds.front(), PairBuild::baseline);
+  for (const PairBuild build : builds)
+    for (const bool approaching_only : {false, true})
+      for (const bool per_phase_nu : {false, true}) {
+        for (const double background_pressure : {0.0, 2.0e3})
+          EXPECT_EQ(sum_bits(build, c, CandidatePhases::any, approaching_only, per_phase_nu, ranges,
+                             background_pressure),
+                    sum_bits(PairBuild::baseline, c, CandidatePhases::any, approaching_only,
+                             per_phase_nu, ranges, background_pressure))
+              << name_of(build) << ", P_bg " << background_pressure;
+        EXPECT_EQ(sum_bits(build, small, CandidatePhases::any, approaching_only, per_phase_nu),
+                  sum_bits(PairBuild::baseline, small, CandidatePhases::any, approaching_only,
+                           per_phase_nu))
+            << name_of(build) << ", 5 particles";
+      }
 }

@@ -13,6 +13,11 @@
 
 namespace slamsph {
 
+/// A run of candidate particles [begin, end) (one stencil row of the cell grid).
+struct CandidateRange {
+  std::uint32_t begin = 0, end = 0;
+};
+
 /// The working arrays of CellGrid::sort besides the particles' cells: each thread's counts and
 /// then cursors per cell, and each thread's particles in its range of cells. Grids of the same
 /// cells may share one (the solver's fluid and solid grids), since a sort leaves nothing in it.
@@ -216,45 +221,6 @@ public:
   /// Whether `other` has the same cells (so that cell coordinates of one serve the other).
   bool same_cells_as(const CellGrid& other) const {
     return lower_ == other.lower_ && cell_size_ == other.cell_size_ && counts_ == other.counts_;
-  }
-
-  /// Rows of cells along the last axis (2D: the y rows of the symmetric pair sum).
-  int row_count() const {
-    return counts_[Dim - 1];
-  }
-  /// Cells per row (2D): row r holds the cells r * row_length() ... (r + 1) * row_length() - 1.
-  int row_length() const {
-    return counts_[0];
-  }
-  /// The first particle of cell row `row` (2D), for 0 <= row <= row_count(): row r holds the
-  /// particles [row_begin(r), row_begin(r + 1)).
-  std::uint32_t row_begin(int row) const {
-    static_assert(Dim == 2, "cell rows are the 2D pair sum's bands");
-    return cell_start_[static_cast<std::size_t>(row) * static_cast<std::size_t>(counts_[0])];
-  }
-
-  /// The half stencil of particle `a` at x (2D): visit(begin, end) for the particles after a in
-  /// the 3 cells of its own row, and for all those in the 3 cells of the row above (each range
-  /// only if it is not empty). Every pair of particles within one cell edge is visited exactly
-  /// once, from its lower index.
-  template <class Visit>
-  void for_each_forward_range(const Vec<Dim>& x, std::uint32_t a, Visit&& visit) const {
-    for_each_forward_range_of_cell(cell_coordinates(x), a, visit);
-  }
-  /// The same for particle a of the cell with coordinates `centre`.
-  template <class Visit>
-  void for_each_forward_range_of_cell(const std::array<int, Dim>& centre, std::uint32_t a,
-                                      Visit&& visit) const {
-    static_assert(Dim == 2, "the half stencil is written for 2D");
-    const int x_low = std::max(centre[0] - 1, 0);
-    const int x_high = std::min(centre[0] + 1, counts_[0] - 1);
-    const std::uint32_t own_end = cell_start_[linear_index({x_high, centre[1]}) + 1];
-    if (a + 1 < own_end) visit(a + 1, own_end);
-    if (centre[1] + 1 < counts_[1]) {
-      const std::uint32_t above_begin = cell_start_[linear_index({x_low, centre[1] + 1})];
-      const std::uint32_t above_end = cell_start_[linear_index({x_high, centre[1] + 1}) + 1];
-      if (above_begin < above_end) visit(above_begin, above_end);
-    }
   }
 
   std::size_t cell_count() const {

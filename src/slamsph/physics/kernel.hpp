@@ -3,6 +3,7 @@
 #pragma once
 
 #include "slamsph/core/constants.hpp"
+#include "slamsph/core/lane_math.hpp"
 #include "slamsph/core/vec.hpp"
 
 #include <algorithm>
@@ -53,12 +54,12 @@ struct WendlandC2 {
   }
 
   /// The same F(r) without a branch, for SIMD pair loops: (1 - q/2) is clamped at zero, so F is
-  /// exactly zero for q >= 2. Real is double, or float for the single-precision pair sum.
+  /// exactly zero for q >= 2. T is a lane type (core/lane_math.hpp): a double or a SIMD vector.
   /// (q/2 as r times half of 1/h: the same rounded product as (r/2)(1/h), one product fewer.)
-  template <typename Real>
-  Real gradient_factor_unchecked(Real r) const {
-    const Real s = std::max(Real(1) - r * Real(half_inverse_smoothing_length), Real(0));
-    return Real(gradient_normalisation) * s * s * s;
+  template <typename T>
+  [[gnu::always_inline]] T gradient_factor_unchecked(T r) const {
+    const T s = maximum(T(1.0) - r * T(half_inverse_smoothing_length), T(0.0));
+    return T(gradient_normalisation) * s * s * s;
   }
 
   Vec<Dim> gradient(const Vec<Dim>& x_ab, double r) const { return gradient_factor(r) * x_ab; }

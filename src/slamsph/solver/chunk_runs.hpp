@@ -84,12 +84,15 @@ private:
   std::unique_ptr<Run[]> runs_;
 };
 
+/// The chunk of the per-particle passes shared out among the threads (for_each_chunk_of_particles):
+/// about 100 chunks at 195 k particles, enough for a thread with less work to take some.
+inline constexpr std::size_t particle_chunk = 2048;
+
 /// body(begin, end, thread) over the particles [0, n) in chunks of `chunk`, on every thread of
 /// the team: each thread first the chunks of its own share of the particles (the share that
 /// schedule(static) gives it), then chunks from the back of another's. For a pass whose results
-/// do not depend on which thread does which chunk. (On the shared 2-vCPU development machine one
-/// thread was seen to run a memory-bound pass over its half 2-3 times slower than the other, in
-/// water alone, and the other then waited at the pass's end: docs/performance.md.)
+/// do not depend on which thread does which chunk. (A thread that runs slower than the others on a
+/// shared machine then hands on part of its share rather than keeping the others waiting.)
 template <class Body>
 void for_each_chunk_of_particles(std::size_t n, std::size_t chunk, Body&& body) {
   const int team = omp_get_max_threads();

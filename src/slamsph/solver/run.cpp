@@ -156,8 +156,7 @@ std::string describe_case(const Case& c) {
   out += fmt::format("steps           {:.0f} to t = {} s ({} s settling + {} s after release)\n",
                      f.steps, c.end_time, c.settle_time, c.end_time);
   out += fmt::format("memory          ~{:.1f} MiB\n", f.memory_bytes / (1024.0 * 1024.0));
-  out += fmt::format("pair sum        {}, {} ({} build)\n", c.pair_precision, c.pair_sum,
-                     pair_sum_build());
+  out += fmt::format("pair engine     {} build\n", name_of(pair_build_in_use()));
   if (c.plate_enabled)
     out += fmt::format(
         "plate           B = {} m, M = {} kg/m, t = {} m, bottom {} m above still water\n",

@@ -6,6 +6,7 @@
 #include "slamsph/physics/boundary_terms.hpp"
 #include "slamsph/physics/fluid_terms.hpp"
 #include "slamsph/physics/kernel.hpp"
+#include "slamsph/physics/wall_models.hpp"
 #include "slamsph/scene/scene.hpp"
 
 #include <algorithm>
@@ -59,10 +60,8 @@ struct SolverSettings {
   double alpha = 0.5;
   double epsilon = 0.08;
   bool viscosity_approaching_only = false;
-  bool single_precision_pairs = false; // the fluid pair sum in float (docs/method.md C25)
-  bool symmetric_pairs = false;        // each fluid pair evaluated once (docs/method.md C26)
-  bool air_wall_viscosity = true;      // boundary viscosity on air particles (false: free slip)
-  bool water_wall_viscosity = true;    // boundary viscosity on water particles (false: free slip)
+  bool air_wall_viscosity = true;   // boundary viscosity on air particles (false: free slip)
+  bool water_wall_viscosity = true; // boundary viscosity on water particles (false: free slip)
   BoundaryTermConstants boundary{};
   Vec<Dim> gravity{};
   double cfl = 0.5;
@@ -140,6 +139,36 @@ private:
   void compute_fluid_rates(double dt);
   template <bool ApproachingOnly>
   void compute_solid_reactions();
+  /// The part of what the wall pair term reads of a fluid particle that is its phase's.
+  struct WallPhase {
+    double mass, sound_speed, background_pressure;
+    double wall_nu_per_alpha; // nu_i / alpha_i = h c_i / 8, times wall_viscosity_factor
+  };
+  std::array<WallPhase, phase_count> wall_phases() const {
+    std::array<WallPhase, phase_count> phases;
+    for (int p = 0; p < phase_count; ++p) {
+      const PhaseConstants& phase = scene_.phases[p];
+      phases[p] = {phase.particle_mass, phase.sound_speed, phase.background_pressure,
+                   wall_viscosity_factor(p) * phase_nu_per_alpha(p)};
+    }
+    return phases;
+  }
+  /// What the wall pair term reads of fluid particle a and of solid particle k.
+  WallPairFluid<Dim> wall_pair_fluid(std::size_t a,
+                                     const std::array<WallPhase, phase_count>& phases) const {
+    const auto& f = scene_.fluid;
+    const WallPhase& phase = phases[static_cast<std::size_t>(f.phase[a])];
+    return {f.velocity_predicted[a],
+            f.density_mid[a],
+            phase.mass,
+            phase.sound_speed,
+            alpha_of(a) * phase.wall_nu_per_alpha,
+            phase.background_pressure};
+  }
+  WallPairSolid<Dim> wall_pair_solid(std::size_t k) const {
+    const auto& s = scene_.solids;
+    return {s.velocity(k), s.mass(k), s.density(k)};
+  }
   void compute_body_accelerations();
   StateFault state_fault(std::size_t a) const;
   /// Whether state_fault(a) is not none for some a in [begin, end): the same tests without its
@@ -193,25 +222,11 @@ private:
   // the solids' vectors are reordered through fields that the force pass overwrites:
   // reorder_for_force_pass)
   std::vector<double> solid_scalar_scratch_;
-  // Set with the pressure for the pair sum in double (physics.pair_precision = "double"):
+  MonaghanKajtarWall<Dim> wall_; // the fluid-solid pair term and its reaction
+  // Set with the pressure, for the fluid pair engine:
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle
   std::vector<double> nu_; // nu = alpha h c / 8 of the particle (only with the viscosity switch)
   std::vector<double> phase_index_; // the phase as a double, so the SIMD loop has one lane width
-  // What the single-precision pair sum reads, rounded to float with the pressure each step
-  // (filled only with physics.pair_precision = "float")
-  struct SinglePrecisionFields {
-    std::vector<std::array<float, Dim>> velocity;
-    std::vector<float> density, inverse_density, pressure, nu, phase_index;
-  } single_;
-  // The symmetric pair sum's totals per fluid particle (physics.pair_sum = "symmetric"), in the
-  // pair arithmetic's type: the accumulators of add_fluid_pairs_symmetric
-  template <typename Real>
-  struct SymmetricPairSums {
-    std::array<std::vector<Real>, Dim> acceleration;
-    std::vector<Real> density_rate;
-  };
-  SymmetricPairSums<double> symmetric_double_;
-  SymmetricPairSums<float> symmetric_float_;
   double boundary_work_ = 0.0;
   std::vector<double> power_per_chunk_; // the fluid-solid power, per chunk of 256 cells
   bool solids_changed_ = false; // solid particles added, removed or replaced since the last sort
