@@ -2,7 +2,7 @@
 """Air-phase option study (issue: air-phase fidelity): runs the plate-in-air drop, still water with
 air and the P45 impact for each option set and writes a table of option set x check.
 
-  /usr/bin/python3 scripts/air_options.py [--dp 0.01] [--threads 1] [--out build/air-options]
+  /usr/bin/python3 scripts/air_options.py [--dp 0.01] [--threads T] [--out build/air-options]
                                           [--reuse] [--table docs/validation/air_options.md]
                                           [--only TEXT]
   /usr/bin/python3 scripts/air_options.py --trend 0.02,0.01,0.005 [--threads N] [--reuse]
@@ -12,7 +12,8 @@ new option set runs only its own cases), --table also writes the table where val
 on the validation page. Reads only slamsph's outputs; the checks are those of
 scripts/validate.py (drag below 1 % of the weight; air gauge pressure within 50 Pa and spurious
 speeds below 0.024 m/s after settling) plus the P45 figures (touch-down speed, peak acceleration,
-peak centre pressure, max air speed, penetrations).
+peak centre pressure, max air speed, penetrations). The runs go one at a time, each on every core
+(max(1, cores // 1), the split of scripts/core_split.py) unless --threads says otherwise.
 """
 import argparse
 import csv
@@ -21,6 +22,8 @@ import math
 import os
 import pathlib
 import subprocess
+
+from core_split import announce, threads_per_run  # scripts/ is the script's own folder
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SLAMSPH = pathlib.Path(os.environ.get("SLAMSPH", ROOT / "build" / "slamsph"))
@@ -134,7 +137,8 @@ def trend(args):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--dp", type=float, default=0.01)
-    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--threads", type=int, default=0,
+                        help="OpenMP threads per run (default: every core; runs go one at a time)")
     parser.add_argument("--out", default=str(ROOT / "build" / "air-options"))
     parser.add_argument("--reuse", action="store_true",
                         help="read finished runs already in OUT instead of running them again")
@@ -145,6 +149,8 @@ def main():
                         help="instead: the default option set at these resolutions, e.g. "
                              "0.02,0.01,0.005 (runs in build/air-trend unless --out is given)")
     args = parser.parse_args()
+    args.threads = threads_per_run(1, args.threads)
+    announce("air_options", 1, args.threads)
     if args.trend:
         if args.out == parser.get_default("out"):
             args.out = str(ROOT / "build" / "air-trend")

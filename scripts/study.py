@@ -2,6 +2,7 @@
 """The air-cushion study of method.md §2, run by slamsph itself, written up as docs/study.md.
 
   /usr/bin/python3 scripts/study.py --dp 0.01 [--series-dp 0.02] [--conv 0.01,0.005] [--jobs 2]
+                                   [--threads T]
 
 Parts (each resumable: finished runs are skipped, so rerunning the command continues the study):
   cushion  LS and P45, with and without air (time histories, field images)
@@ -11,6 +12,8 @@ Parts (each resumable: finished runs are skipped, so rerunning the command conti
   report   plots and docs/study.md from whatever has run
 Select parts with --parts cushion,wn,vn,conv,report (default: all). Figures are what the method
 gives: nothing here is tuned toward a published result.
+Threads: each run of a sweep of --jobs runs gets max(1, cores // jobs) OpenMP threads, each run
+started alone (vn, conv) every core; --threads T gives every run T instead.
 """
 import argparse
 import csv
@@ -28,7 +31,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from plot_run import read_timeseries  # noqa: E402  (scripts/ is the script's own folder)
+from core_split import announce, threads_per_run  # noqa: E402  (scripts/ is the script's own folder)
+from plot_run import read_timeseries  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 SLAMSPH = os.environ.get("SLAMSPH", str(ROOT / "build" / "slamsph"))
@@ -83,7 +87,7 @@ def zero_crossing_time(series):
 # ----------------------------------------------------------------------------- parts
 def part_cushion(args, out, log):
     common = ["--set", f"resolution.dp={args.dp}", "--set", "output.snapshot_interval=0.0025",
-              "--jobs", str(args.jobs)]
+              "--jobs", args.jobs, "--threads", args.sweep_threads]
     for name, case in (("ls", "cases/lin_shieh.toml"), ("p45", "cases/plate_drop.toml")):
         rc, _ = run([SLAMSPH, "sweep", ROOT / case, "--vary", "air.enabled=true,false",
                      "--out", out / name, *common], log)
@@ -113,11 +117,11 @@ def part_wn(args, out, log):
     run([SLAMSPH, "sweep", ROOT / "cases/width_series.toml", "--vary",
          "plate.width=" + ",".join(str(w) for w in WIDTHS), "--set",
          f"resolution.dp={args.series_dp}", "--set", "output.snapshot_interval=0",
-         "--jobs", str(args.jobs), "--out", out / "wn"], log)
+         "--jobs", args.jobs, "--threads", args.sweep_threads, "--out", out / "wn"], log)
 
 
 def part_vn(args, out, log):
-    threads = ["--threads", "2"]
+    threads = ["--threads", args.single_threads]  # one run at a time
     for air in ("true", "false"):
         for width in WIDTHS:
             tag = f"air.enabled={air}__plate.width={width}"
@@ -142,7 +146,7 @@ def part_vn(args, out, log):
 def part_conv(args, out, log):
     run([SLAMSPH, "sweep", ROOT / "cases/plate_drop.toml", "--vary",
          "resolution.dp=" + ",".join(args.conv), "--set", "output.snapshot_interval=0",
-         "--jobs", "1", "--out", out / "conv"], log)
+         "--jobs", 1, "--threads", args.single_threads, "--out", out / "conv"], log)
 
 
 # ----------------------------------------------------------------------------- report
@@ -488,12 +492,21 @@ def main():
     parser.add_argument("--vn-dp", type=float, default=None, help="resolution of Vn (default --series-dp)")
     parser.add_argument("--conv", default="0.01,0.005", help="comma-separated dp list of CONV")
     parser.add_argument("--jobs", type=int, default=1, help="runs at a time within a sweep")
+    parser.add_argument("--threads", type=int, default=0,
+                        help="OpenMP threads per run (default: cores // jobs in a sweep of "
+                             "--jobs runs, every core for a run started alone)")
     parser.add_argument("--parts", default="cushion,wn,vn,conv,report")
     parser.add_argument("--out", default=str(ROOT / "runs" / "study"))
     args = parser.parse_args()
     args.series_dp = args.series_dp or args.dp
     args.vn_dp = args.vn_dp or args.series_dp
     args.conv = args.conv.split(",")
+    # --threads after `sweep` is the sweep's own option (the global one before it would not reach
+    # the runs it starts); passed explicitly, as the sweep counts cores without the affinity mask
+    args.sweep_threads = threads_per_run(args.jobs, args.threads)
+    args.single_threads = threads_per_run(1, args.threads)
+    announce("study", args.jobs, args.sweep_threads,
+             f" (runs started alone, vn and conv: {args.single_threads} threads)")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     times_file = out / "part_times.json"

@@ -9,6 +9,7 @@ with slamsph, compares with its published or analytical reference, and writes a 
                                                  when a case's PASS/FAIL differs from its
                                                  documented expectation
   --only NAME[,NAME]   run only these cases      --jobs N   parallel runs (default 1)
+  --threads T          OpenMP threads per run (default: cores // jobs, as slamsph sweep)
 
 The script only runs slamsph and reads its timeseries.csv / summary.json: it computes no physics
 except the references themselves (analytical formulas, tabulated data, the squeeze-film ODE).
@@ -28,6 +29,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from core_split import announce, threads_per_run  # noqa: E402  (scripts/ is the script's folder)
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SLAMSPH = pathlib.Path(os.environ.get("SLAMSPH", ROOT / "build" / "slamsph"))
@@ -611,8 +614,9 @@ CASES = [Hydrostatic(), HydrostaticAir(), AirDrop(), SqueezeFloor(), DamBreak(),
 
 
 # ---------------------------------------------------------------- driver
-def run_one(case_file, sets, out):
-    cmd = [str(SLAMSPH), "run", str(ROOT / case_file), "--out", str(out), "--force", "--quiet"]
+def run_one(case_file, sets, out, threads):
+    cmd = [str(SLAMSPH), "run", str(ROOT / case_file), "--out", str(out), "--force", "--quiet",
+           "--threads", str(threads)]
     for s in sets:
         cmd += ["--set", s]
     start = time.time()
@@ -629,6 +633,8 @@ def main():
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--only", default="")
     parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--threads", type=int, default=0,
+                        help="OpenMP threads per run (default: cores // jobs)")
     parser.add_argument("--no-run", action="store_true", help="re-evaluate the existing runs")
     parser.add_argument("--squeeze-dp", type=float, default=SqueezeFloor.dp,
                         help="resolution of the squeeze-film case (default: the issue's 0.0033)")
@@ -656,8 +662,11 @@ def main():
             ok = (out / "summary.json").exists() and json.loads((out / "summary.json").read_text())["status"] == "completed"
             outcomes[(case.name, label)] = (0 if ok else 3, "", 0.0, out, cf, s)
         jobs = []
+    threads = threads_per_run(args.jobs, args.threads)
+    if jobs:
+        announce("validate", args.jobs, threads)
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {pool.submit(run_one, cf, s, out): (case.name, label, out, cf, s)
+        futures = {pool.submit(run_one, cf, s, out, threads): (case.name, label, out, cf, s)
                    for case, label, cf, s, out in jobs}
         for future in concurrent.futures.as_completed(futures):
             name, label, out, cf, s = futures[future]
