@@ -146,7 +146,7 @@ struct SolidParticles {
 
 namespace detail {
 /// Indices per block of a reorder: the blocks in which a sort's order is the identity stay in
-/// place (most of them, where the fluid is still: 90 % over a P45 run at dp 0.01).
+/// place (where the fluid is still, most of them).
 inline constexpr std::size_t permutation_block = 1024;
 
 /// The blocks of `permutation_block` indices that hold an i with order[i] != i, in increasing

@@ -8,9 +8,8 @@
 
 namespace slamsph {
 
-// The terms are always inlined: they sit in the fluid-solid pair loops, where a call returning a
-// Vec through memory cost a store-forwarding stall per pair (the build contracts no operation into
-// an FMA, so inlining rounds alike).
+// The terms are always inlined: they sit in the fluid-solid pair loops, where a call would return
+// a Vec through memory (the build contracts no operation into an FMA, so inlining rounds alike).
 
 struct BoundaryTermConstants {
   double coefficient;            // 0.02 in B_ak = 0.02 c_a^2 / (m_a + m_k)

@@ -20,8 +20,8 @@ template <int Dim>
   for (int d = 0; d < Dim; ++d)
     finite = finite && std::isfinite(f.velocity[a][d]) && std::isfinite(f.position[a][d]);
   if (!finite) return StateFault::non_finite;
-  // comparisons only (the kick does this for every particle, and 3 divisions here were more than
-  // its own 2): the sort's own check catches a particle on the rounding of the upper edge
+  // comparisons only, no division (the kick tests every particle): the sort's own check catches
+  // a particle on the rounding of the upper edge
   if (!fluid_grid_.within_bounds(f.position[a])) return StateFault::outside;
   const double rest_density = scene_.phase_of(f.phase[a]).rest_density;
   if (f.density[a] < 0.5 * rest_density || f.density[a] > 2.0 * rest_density)
