@@ -38,12 +38,12 @@ add_library(slamsph_core STATIC
   src/slamsph/scene/scene.cpp
   src/slamsph/solver/solver.cpp
   src/slamsph/solver/fluid_pairs.cpp
-  src/slamsph/solver/run.cpp
   src/slamsph/observe/observers.cpp
   src/slamsph/io/vtk.cpp
   src/slamsph/io/csv.cpp
   src/slamsph/io/summary.cpp
   src/slamsph/io/checkpoint.cpp
+  src/slamsph/pipeline/run.cpp
   src/slamsph/render/png_image.cpp
   src/slamsph/render/font.cpp
   src/slamsph/render/colormap.cpp

@@ -8,7 +8,7 @@
 // exception type, a crash, a sanitizer report, a hang) is a finding. A case that loads must also
 // round-trip: its resolved TOML reloads, and resolves to the same text again.
 #include "slamsph/case/case.hpp"
-#include "slamsph/solver/run.hpp"
+#include "slamsph/pipeline/run.hpp"
 
 #include <cmath>
 #include <cstddef>

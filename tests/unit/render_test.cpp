@@ -3,13 +3,13 @@
 // where known particles sit; one image of a real (tiny) solver run.
 #include "slamsph/io/summary.hpp"
 #include "slamsph/io/vtk.hpp"
+#include "slamsph/pipeline/run.hpp"
 #include "slamsph/render/colormap.hpp"
 #include "slamsph/render/figure.hpp"
 #include "slamsph/render/font.hpp"
 #include "slamsph/render/png_image.hpp"
 #include "slamsph/render/render.hpp"
 #include "slamsph/render/vtp_reader.hpp"
-#include "slamsph/solver/run.hpp"
 #include "test_support.hpp"
 
 #include <fmt/format.h>

@@ -1,8 +1,8 @@
 // The slamsph command line: run, check, keys, sweep, tune-drop, render.
 #include "slamsph/case/case.hpp"
 #include "slamsph/io/checkpoint.hpp"
+#include "slamsph/pipeline/run.hpp"
 #include "slamsph/render/render.hpp"
-#include "slamsph/solver/run.hpp"
 #include "slamsph/solver/solver.hpp"
 #include "slamsph/study/sweep.hpp"
 #include "slamsph/study/tune_drop.hpp"

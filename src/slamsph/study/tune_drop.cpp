@@ -2,7 +2,7 @@
 
 #include "slamsph/case/case.hpp"
 #include "slamsph/io/files.hpp"
-#include "slamsph/solver/run.hpp"
+#include "slamsph/pipeline/run.hpp"
 #include "slamsph/solver/solver.hpp"
 
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "slamsph/solver/run.hpp"
+#include "slamsph/pipeline/run.hpp"
 
 #include "slamsph/io/checkpoint.hpp"
 #include "slamsph/io/csv.hpp"
