@@ -33,6 +33,7 @@ if(SLAMSPH_NATIVE)
 endif()
 
 add_library(slamsph_core STATIC
+  src/slamsph/core/files.cpp
   src/slamsph/case/case.cpp
   src/slamsph/case/case_schema.cpp
   src/slamsph/scene/scene.cpp

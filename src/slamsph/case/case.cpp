@@ -1,7 +1,7 @@
 #include "slamsph/case/case.hpp"
 
 #include "slamsph/case/case_schema.hpp"
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

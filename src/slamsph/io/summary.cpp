@@ -1,5 +1,5 @@
 #include "slamsph/io/summary.hpp"
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 
 namespace slamsph {
 void write_json(const std::filesystem::path& path, const nlohmann::json& document) {

@@ -1,5 +1,5 @@
 #include "slamsph/io/vtk.hpp"
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 
 #include <fmt/format.h>
 

@@ -1,8 +1,8 @@
 #include "slamsph/pipeline/run.hpp"
 
+#include "slamsph/core/files.hpp"
 #include "slamsph/io/checkpoint.hpp"
 #include "slamsph/io/csv.hpp"
-#include "slamsph/io/files.hpp"
 #include "slamsph/io/summary.hpp"
 #include "slamsph/io/vtk.hpp"
 #include "slamsph/solver/fluid_pairs.hpp"

@@ -1,5 +1,5 @@
 #include "slamsph/render/png_image.hpp"
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 
 #include <fmt/format.h>
 #include <png.h>

@@ -1,6 +1,6 @@
 #include "slamsph/render/vtp_reader.hpp"
 
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 
 #include <fmt/format.h>
 

@@ -2,7 +2,7 @@
 
 #include "slamsph/case/case.hpp"
 #include "slamsph/case/case_schema.hpp"
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 #include "slamsph/study/tune_drop.hpp"
 
 #include "slamsph/case/case.hpp"
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 #include "slamsph/pipeline/run.hpp"
 #include "slamsph/solver/solver.hpp"
 

@@ -1,4 +1,4 @@
-// Small file helpers shared by the writers.
+// Small file helpers: atomic writes (temporary file, then rename) and whole-file reads.
 #pragma once
 
 #include <filesystem>
