@@ -43,7 +43,8 @@ add_library(slamsph_core STATIC
   src/slamsph/io/vtk.cpp
   src/slamsph/io/csv.cpp
   src/slamsph/io/summary.cpp
-  src/slamsph/io/checkpoint.cpp
+  src/slamsph/io/checkpoint_file.cpp
+  src/slamsph/pipeline/checkpoint.cpp
   src/slamsph/pipeline/run.cpp
   src/slamsph/render/png_image.cpp
   src/slamsph/render/font.cpp

@@ -1,6 +1,6 @@
 // The slamsph command line: run, check, keys, sweep, tune-drop, render.
 #include "slamsph/case/case.hpp"
-#include "slamsph/io/checkpoint.hpp"
+#include "slamsph/pipeline/checkpoint.hpp"
 #include "slamsph/pipeline/run.hpp"
 #include "slamsph/render/render.hpp"
 #include "slamsph/solver/solver.hpp"

@@ -1,10 +1,10 @@
 #include "slamsph/pipeline/run.hpp"
 
 #include "slamsph/core/files.hpp"
-#include "slamsph/io/checkpoint.hpp"
 #include "slamsph/io/csv.hpp"
 #include "slamsph/io/summary.hpp"
 #include "slamsph/io/vtk.hpp"
+#include "slamsph/pipeline/checkpoint.hpp"
 #include "slamsph/solver/fluid_pairs.hpp"
 #include "slamsph/solver/solver.hpp"
 

@@ -1,28 +1,25 @@
 // Checkpoints: the complete state of a run (every particle field in full precision, bodies, the
-// solver clock and the Verlet mid-step rates, output counters and event peaks), written atomically
-// with a format version and a checksum, so that a resumed run continues bit for bit.
+// solver clock and the Verlet mid-step rates, output counters and event peaks), so that a resumed
+// run continues bit for bit. The file's frame (atomic write, format version, checksum) is
+// io/checkpoint_file.hpp's; this file says what the payload holds, in which order.
 #pragma once
 
 #include "slamsph/case/case.hpp"
+#include "slamsph/io/checkpoint_file.hpp"
 #include "slamsph/observe/observers.hpp"
 #include "slamsph/solver/solver.hpp"
 
 #include <cstdint>
 #include <filesystem>
 #include <limits>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace slamsph {
 
-class CheckpointError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
-
-inline constexpr std::uint32_t checkpoint_format_version = 6; // 6: solids per body
+/// The payload's layout; a checkpoint of another version is refused with both versions named.
+inline constexpr std::uint32_t checkpoint_format_version = 6;
 
 /// Run-loop state that a resumed run needs to continue its output exactly.
 struct RunProgress {
