@@ -46,21 +46,27 @@ add_library(slamsph_core STATIC
   src/slamsph/io/checkpoint_file.cpp
   src/slamsph/pipeline/checkpoint.cpp
   src/slamsph/pipeline/run.cpp
-  src/slamsph/render/png_image.cpp
-  src/slamsph/render/font.cpp
-  src/slamsph/render/colormap.cpp
-  src/slamsph/render/figure.cpp
-  src/slamsph/render/vtp_reader.cpp
-  src/slamsph/render/render.cpp
-  src/slamsph/study/sweep.cpp
-  src/slamsph/study/tune_drop.cpp
 )
 target_include_directories(slamsph_core PUBLIC src)
 target_link_libraries(slamsph_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
-                      nlohmann_json::nlohmann_json fmt::fmt PNG::PNG)
+                      nlohmann_json::nlohmann_json fmt::fmt)
+
+# The tools above the core: PNG rendering of a run's frames, and the studies (sweep, tune-drop)
+# that drive whole runs. Only they need libpng.
+add_library(slamsph_tools STATIC
+  src/slamsph/tools/render/png_image.cpp
+  src/slamsph/tools/render/font.cpp
+  src/slamsph/tools/render/colormap.cpp
+  src/slamsph/tools/render/figure.cpp
+  src/slamsph/tools/render/vtp_reader.cpp
+  src/slamsph/tools/render/render.cpp
+  src/slamsph/tools/study/sweep.cpp
+  src/slamsph/tools/study/tune_drop.cpp
+)
+target_link_libraries(slamsph_tools PUBLIC slamsph_core PRIVATE PNG::PNG)
 
 add_executable(slamsph src/slamsph/app/main.cpp)
-target_link_libraries(slamsph PRIVATE slamsph_core CLI11::CLI11)
+target_link_libraries(slamsph PRIVATE slamsph_tools CLI11::CLI11)
 
 if(SLAMSPH_BUILD_TESTS)
   enable_testing()

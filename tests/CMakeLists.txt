@@ -19,7 +19,8 @@ add_executable(slamsph_unit_tests
   unit/chunk_runs_test.cpp
   unit/scene_test.cpp
 )
-target_link_libraries(slamsph_unit_tests PRIVATE slamsph_core GTest::gtest_main)
+# (render_test.cpp needs the tools library)
+target_link_libraries(slamsph_unit_tests PRIVATE slamsph_tools GTest::gtest_main)
 gtest_discover_tests(slamsph_unit_tests PROPERTIES LABELS unit)
 
 add_executable(slamsph_validation_tests validation/still_water_test.cpp)

@@ -2,10 +2,10 @@
 #include "slamsph/case/case.hpp"
 #include "slamsph/pipeline/checkpoint.hpp"
 #include "slamsph/pipeline/run.hpp"
-#include "slamsph/render/render.hpp"
 #include "slamsph/solver/solver.hpp"
-#include "slamsph/study/sweep.hpp"
-#include "slamsph/study/tune_drop.hpp"
+#include "slamsph/tools/render/render.hpp"
+#include "slamsph/tools/study/sweep.hpp"
+#include "slamsph/tools/study/tune_drop.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

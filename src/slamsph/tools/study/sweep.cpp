@@ -1,4 +1,4 @@
-#include "slamsph/study/sweep.hpp"
+#include "slamsph/tools/study/sweep.hpp"
 
 #include "slamsph/case/case.hpp"
 #include "slamsph/case/case_schema.hpp"

@@ -2,7 +2,7 @@
 // units and titles. Text is drawn at an integer scale (each font pixel a scale x scale square).
 #pragma once
 
-#include "slamsph/render/png_image.hpp"
+#include "slamsph/tools/render/png_image.hpp"
 
 #include <array>
 #include <string_view>

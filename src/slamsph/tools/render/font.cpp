@@ -1,4 +1,4 @@
-#include "slamsph/render/font.hpp"
+#include "slamsph/tools/render/font.hpp"
 
 #include <utility>
 

@@ -2,7 +2,7 @@
 // ticks and numeric labels, a colour bar with its label, a title.
 #pragma once
 
-#include "slamsph/render/png_image.hpp"
+#include "slamsph/tools/render/png_image.hpp"
 
 #include <string>
 #include <string_view>

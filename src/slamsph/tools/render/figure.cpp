@@ -1,6 +1,6 @@
-#include "slamsph/render/figure.hpp"
-#include "slamsph/render/colormap.hpp"
-#include "slamsph/render/font.hpp"
+#include "slamsph/tools/render/figure.hpp"
+#include "slamsph/tools/render/colormap.hpp"
+#include "slamsph/tools/render/font.hpp"
 
 #include <fmt/format.h>
 

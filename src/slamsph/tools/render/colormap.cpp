@@ -1,4 +1,4 @@
-#include "slamsph/render/colormap.hpp"
+#include "slamsph/tools/render/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "slamsph/render/png_image.hpp"
+#include "slamsph/tools/render/png_image.hpp"
 #include "slamsph/core/files.hpp"
 
 #include <fmt/format.h>

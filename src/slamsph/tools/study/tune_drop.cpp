@@ -1,4 +1,4 @@
-#include "slamsph/study/tune_drop.hpp"
+#include "slamsph/tools/study/tune_drop.hpp"
 
 #include "slamsph/case/case.hpp"
 #include "slamsph/core/files.hpp"

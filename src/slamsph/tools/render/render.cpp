@@ -1,9 +1,9 @@
-#include "slamsph/render/render.hpp"
-#include "slamsph/render/colormap.hpp"
-#include "slamsph/render/figure.hpp"
-#include "slamsph/render/font.hpp"
-#include "slamsph/render/png_image.hpp"
-#include "slamsph/render/vtp_reader.hpp"
+#include "slamsph/tools/render/render.hpp"
+#include "slamsph/tools/render/colormap.hpp"
+#include "slamsph/tools/render/figure.hpp"
+#include "slamsph/tools/render/font.hpp"
+#include "slamsph/tools/render/png_image.hpp"
+#include "slamsph/tools/render/vtp_reader.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // yellow), linearly interpolated between nine anchors.
 #pragma once
 
-#include "slamsph/render/png_image.hpp"
+#include "slamsph/tools/render/png_image.hpp"
 
 #include <array>
 

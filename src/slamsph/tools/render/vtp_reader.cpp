@@ -1,4 +1,4 @@
-#include "slamsph/render/vtp_reader.hpp"
+#include "slamsph/tools/render/vtp_reader.hpp"
 
 #include "slamsph/core/files.hpp"
 
