@@ -58,11 +58,14 @@ add_test(NAME cli.tune_drop
 add_test(NAME cli.energy_budget
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/energy_budget.sh $<TARGET_FILE:slamsph>
                  ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cli_energy_budget)
+add_test(NAME cli.layering
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/layering.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.gate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gate.sh $<TARGET_FILE:slamsph>
                  ${PROJECT_SOURCE_DIR}/cases/dam_break.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_gate)
 set_tests_properties(cli.bad_input cli.determinism cli.shipped_cases_check cli.signals cli.resume
                      cli.failure_report cli.sweep cli.tune_drop cli.render cli.energy_budget cli.gate
+                     cli.layering
                      PROPERTIES LABELS cli)
 
 # Hostile input: adversarial case files, and (with SLAMSPH_FUZZ=ON and clang) a libFuzzer target.
