@@ -46,6 +46,7 @@ add_library(slamsph_core STATIC
   src/slamsph/io/checkpoint_file.cpp
   src/slamsph/pipeline/checkpoint.cpp
   src/slamsph/pipeline/run.cpp
+  src/slamsph/pipeline/timeseries.cpp
 )
 target_include_directories(slamsph_core PUBLIC src)
 target_link_libraries(slamsph_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus

@@ -5,6 +5,7 @@
 #include "slamsph/io/summary.hpp"
 #include "slamsph/io/vtk.hpp"
 #include "slamsph/pipeline/checkpoint.hpp"
+#include "slamsph/pipeline/timeseries.hpp"
 #include "slamsph/solver/fluid_pairs.hpp"
 #include "slamsph/solver/solver.hpp"
 
@@ -214,37 +215,12 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   std::optional<PlateProbes> probes;
   if (has_plate) probes = make_plate_probes(c, scene, 0);
 
-  std::vector<std::string> columns{"t [s]"};
-  if (has_plate) {
-    for (const char* name :
-         {"plate_bottom [m]", "plate_gap [m]", "plate_velocity [m/s]", "plate_acceleration [m/s^2]",
-          "plate_specific_force [m/s^2]", "plate_force [N/m]"})
-      columns.emplace_back(name);
-    for (std::size_t p = 0; p < probes->positions.size(); ++p)
-      columns.push_back(fmt::format("p{} [Pa]", p + 1));
-    for (std::size_t p = 0; p < probes->positions.size(); ++p)
-      columns.push_back(fmt::format("p{}_bottom [Pa]", p + 1));
-  }
-  for (const char* name :
-       {"ke_water [J/m]",      "ke_air [J/m]",          "ke_plate [J/m]",
-        "max_air_speed [m/s]", "max_water_speed [m/s]", "mean_air_pressure [Pa]",
-        "penetrations [-]",    "water_level [m]",       "water_level_spread [m]",
-        "tank_force_x [N/m]",  "tank_force_y [N/m]",    "tank_bottom_force_y [N/m]",
-        "closest_solid [m]",   "pe_fluid [J/m]",        "ie_fluid [J/m]",
-        "pe_bodies [J/m]",     "boundary_work [J/m]",   "energy_balance [J/m]",
-        "air_in_water [-]",    "water_in_air [-]"})
-    columns.emplace_back(name);
-  for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
-    columns.push_back(fmt::format("pt{} [Pa]", p + 1));
-  if (c.water_front_columns) {
-    columns.emplace_back("water_front [m]");
-    columns.emplace_back("water_column [m]");
-  }
-  columns.emplace_back("dt [s]");
+  const TimeseriesTable table(c, probes ? &*probes : nullptr);
   const fs::path timeseries_path = out_dir / "timeseries.csv";
-  TimeseriesWriter timeseries = options.resume ? TimeseriesWriter(timeseries_path, columns.size(),
-                                                                  progress_state.timeseries_bytes)
-                                               : TimeseriesWriter(timeseries_path, columns);
+  TimeseriesWriter timeseries = options.resume
+                                    ? TimeseriesWriter(timeseries_path, table.columns().size(),
+                                                       progress_state.timeseries_bytes)
+                                    : TimeseriesWriter(timeseries_path, table.header());
   PvdCollection pvd(out_dir / "particles.pvd");
   if (options.resume) pvd.reset(progress_state.frames);
 
@@ -256,41 +232,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   auto plate_bottom = [&] { return scene.bodies[0].position[1] + scene.bodies[0].local_lower[1]; };
 
   auto write_row = [&](const FluidReading& fluid) {
-    std::vector<double> row{solver.time()};
-    if (has_plate) {
-      const auto& plate = scene.bodies[0];
-      const ProbeReading reading = read_plate_probes(*probes, scene);
-      row.insert(row.end(),
-                 {plate_bottom(), plate_bottom() - scene.still_water_level, plate.velocity[1],
-                  plate.acceleration[1], plate.acceleration[1] + c.gravity, plate.fluid_force[1]});
-      row.insert(row.end(), reading.pressure.begin(), reading.pressure.end());
-      row.insert(row.end(), reading.pressure_bottom.begin(), reading.pressure_bottom.end());
-    }
-    row.insert(row.end(), {fluid.kinetic_water, fluid.kinetic_air, fluid.kinetic_bodies,
-                           fluid.max_air_speed, fluid.max_water_speed,
-                           fluid.mean_air_gauge_pressure, static_cast<double>(fluid.penetrations),
-                           fluid.water_level, fluid.water_level_spread, fluid.tank_force[0],
-                           fluid.tank_force[1], fluid.tank_bottom_force[1],
-                           std::isfinite(state.closest_solid) ? state.closest_solid : 0.0});
-    // Energy budget (method.md §1.10): what is not accounted for by the fluid-solid work is the
-    // viscous dissipation (and, during settling, the damping), plus time-integration error.
-    const double energy = fluid.kinetic_water + fluid.kinetic_air + fluid.kinetic_bodies +
-                          fluid.potential_fluid + fluid.internal_fluid + fluid.potential_bodies;
-    row.insert(row.end(), {fluid.potential_fluid, fluid.internal_fluid, fluid.potential_bodies,
-                           solver.boundary_work(), energy - solver.boundary_work()});
-    const PhaseMixing mixing = c.air_enabled ? read_phase_mixing(scene, 2.0 * c.dp) : PhaseMixing{};
-    row.insert(row.end(), {static_cast<double>(mixing.air_in_water),
-                           static_cast<double>(mixing.water_in_air)});
-    for (std::size_t p = 0; p < c.point_probe_x.size(); ++p)
-      row.push_back(interpolate_pressure(scene, c.smoothing_length(),
-                                         {c.point_probe_x[p], c.point_probe_y[p]}));
-    if (c.water_front_columns) {
-      const WaterFront front = read_water_front(scene, 2.0 * c.dp, 2.0 * c.dp);
-      row.push_back(front.front_x);
-      row.push_back(front.column_height);
-    }
-    row.push_back(solver.last_time_step());
-    timeseries.write_row(row);
+    timeseries.write_row(table.row(solver, fluid, state.closest_solid));
     state.closest_solid = std::numeric_limits<double>::infinity();
     ++state.rows_written;
   };

@@ -1,0 +1,111 @@
+#include "slamsph/pipeline/timeseries.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace slamsph {
+
+namespace {
+
+using Sample = TimeseriesSample;
+
+double plate_bottom(const Sample& s) {
+  return s.scene.bodies[0].position[1] + s.scene.bodies[0].local_lower[1];
+}
+
+// Energy budget (method.md §1.10): what is not accounted for by the fluid-solid work is the
+// viscous dissipation (and, during settling, the damping), plus time-integration error.
+double energy_balance(const Sample& s) {
+  const FluidReading& f = s.fluid;
+  const double energy = f.kinetic_water + f.kinetic_air + f.kinetic_bodies + f.potential_fluid +
+                        f.internal_fluid + f.potential_bodies;
+  return energy - s.solver.boundary_work();
+}
+
+} // namespace
+
+TimeseriesTable::TimeseriesTable(const Case& c, const PlateProbes* probes)
+    : probes_(probes), phase_mixing_(c.air_enabled), water_front_(c.water_front_columns),
+      mixing_radius_(2.0 * c.dp), front_distance_(2.0 * c.dp) {
+  auto add = [&](std::string name, std::string unit, std::function<double(const Sample&)> value) {
+    columns_.push_back({std::move(name), std::move(unit), std::move(value)});
+  };
+  add("t", "s", [](const Sample& s) { return s.solver.time(); });
+  if (probes) { // the plate: the scene's body 0
+    const double gravity = c.gravity;
+    add("plate_bottom", "m", [](const Sample& s) { return plate_bottom(s); });
+    add("plate_gap", "m",
+        [](const Sample& s) { return plate_bottom(s) - s.scene.still_water_level; });
+    add("plate_velocity", "m/s", [](const Sample& s) { return s.scene.bodies[0].velocity[1]; });
+    add("plate_acceleration", "m/s^2",
+        [](const Sample& s) { return s.scene.bodies[0].acceleration[1]; });
+    add("plate_specific_force", "m/s^2",
+        [gravity](const Sample& s) { return s.scene.bodies[0].acceleration[1] + gravity; });
+    add("plate_force", "N/m", [](const Sample& s) { return s.scene.bodies[0].fluid_force[1]; });
+    for (std::size_t p = 0; p < probes->positions.size(); ++p)
+      add(fmt::format("p{}", p + 1), "Pa", [p](const Sample& s) { return s.probes.pressure[p]; });
+    for (std::size_t p = 0; p < probes->positions.size(); ++p)
+      add(fmt::format("p{}_bottom", p + 1), "Pa",
+          [p](const Sample& s) { return s.probes.pressure_bottom[p]; });
+  }
+  add("ke_water", "J/m", [](const Sample& s) { return s.fluid.kinetic_water; });
+  add("ke_air", "J/m", [](const Sample& s) { return s.fluid.kinetic_air; });
+  add("ke_plate", "J/m", [](const Sample& s) { return s.fluid.kinetic_bodies; });
+  add("max_air_speed", "m/s", [](const Sample& s) { return s.fluid.max_air_speed; });
+  add("max_water_speed", "m/s", [](const Sample& s) { return s.fluid.max_water_speed; });
+  add("mean_air_pressure", "Pa", [](const Sample& s) { return s.fluid.mean_air_gauge_pressure; });
+  add("penetrations", "-",
+      [](const Sample& s) { return static_cast<double>(s.fluid.penetrations); });
+  add("water_level", "m", [](const Sample& s) { return s.fluid.water_level; });
+  add("water_level_spread", "m", [](const Sample& s) { return s.fluid.water_level_spread; });
+  add("tank_force_x", "N/m", [](const Sample& s) { return s.fluid.tank_force[0]; });
+  add("tank_force_y", "N/m", [](const Sample& s) { return s.fluid.tank_force[1]; });
+  add("tank_bottom_force_y", "N/m", [](const Sample& s) { return s.fluid.tank_bottom_force[1]; });
+  add("closest_solid", "m", [](const Sample& s) {
+    return std::isfinite(s.closest_solid) ? s.closest_solid : 0.0; // 0: no solid came near
+  });
+  add("pe_fluid", "J/m", [](const Sample& s) { return s.fluid.potential_fluid; });
+  add("ie_fluid", "J/m", [](const Sample& s) { return s.fluid.internal_fluid; });
+  add("pe_bodies", "J/m", [](const Sample& s) { return s.fluid.potential_bodies; });
+  add("boundary_work", "J/m", [](const Sample& s) { return s.solver.boundary_work(); });
+  add("energy_balance", "J/m", energy_balance);
+  add("air_in_water", "-",
+      [](const Sample& s) { return static_cast<double>(s.mixing.air_in_water); });
+  add("water_in_air", "-",
+      [](const Sample& s) { return static_cast<double>(s.mixing.water_in_air); });
+  for (std::size_t p = 0; p < c.point_probe_x.size(); ++p) {
+    const double h = c.smoothing_length();
+    const Vec2 point{c.point_probe_x[p], c.point_probe_y[p]};
+    add(fmt::format("pt{}", p + 1), "Pa",
+        [h, point](const Sample& s) { return interpolate_pressure(s.scene, h, point); });
+  }
+  if (c.water_front_columns) {
+    add("water_front", "m", [](const Sample& s) { return s.front.front_x; });
+    add("water_column", "m", [](const Sample& s) { return s.front.column_height; });
+  }
+  add("dt", "s", [](const Sample& s) { return s.solver.last_time_step(); });
+}
+
+std::vector<std::string> TimeseriesTable::header() const {
+  std::vector<std::string> names;
+  names.reserve(columns_.size());
+  for (const TimeseriesColumn& column : columns_)
+    names.push_back(fmt::format("{} [{}]", column.name, column.unit));
+  return names;
+}
+
+std::vector<double> TimeseriesTable::row(const Solver<2>& solver, const FluidReading& fluid,
+                                         double closest_solid) const {
+  Sample sample{solver, solver.scene(), fluid, {}, {}, {}, closest_solid};
+  if (probes_) sample.probes = read_plate_probes(*probes_, sample.scene);
+  if (phase_mixing_) sample.mixing = read_phase_mixing(sample.scene, mixing_radius_);
+  if (water_front_) sample.front = read_water_front(sample.scene, front_distance_, front_distance_);
+  std::vector<double> values;
+  values.reserve(columns_.size());
+  for (const TimeseriesColumn& column : columns_)
+    values.push_back(column.value(sample));
+  return values;
+}
+
+} // namespace slamsph
