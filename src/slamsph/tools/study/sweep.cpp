@@ -1,8 +1,8 @@
-#include "slamsph/study/sweep.hpp"
+#include "slamsph/tools/study/sweep.hpp"
 
 #include "slamsph/case/case.hpp"
 #include "slamsph/case/case_schema.hpp"
-#include "slamsph/io/files.hpp"
+#include "slamsph/core/files.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,8 +1,8 @@
-#include "slamsph/study/tune_drop.hpp"
+#include "slamsph/tools/study/tune_drop.hpp"
 
 #include "slamsph/case/case.hpp"
-#include "slamsph/io/files.hpp"
-#include "slamsph/solver/run.hpp"
+#include "slamsph/core/files.hpp"
+#include "slamsph/pipeline/run.hpp"
 #include "slamsph/solver/solver.hpp"
 
 #include <fmt/format.h>
