@@ -18,6 +18,7 @@ add_executable(slamsph_unit_tests
   unit/particle_set_test.cpp
   unit/chunk_runs_test.cpp
   unit/scene_test.cpp
+  unit/riemann_scheme_test.cpp
 )
 # (render_test.cpp needs the tools library)
 target_link_libraries(slamsph_unit_tests PRIVATE slamsph_tools GTest::gtest_main)

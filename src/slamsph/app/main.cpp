@@ -20,6 +20,12 @@ namespace {
 constexpr int exit_bad_input = 2;
 constexpr int exit_simulation_failed = 3;
 
+// The notes of keys that were set but mean nothing in the chosen scheme, on stderr.
+void print_warnings(const slamsph::Case& c) {
+  for (const std::string& warning : c.warnings)
+    std::fprintf(stderr, "warning: %s\n", warning.c_str());
+}
+
 int run_command(const std::string& case_file, const std::vector<std::string>& overrides,
                 const std::string& out_dir, bool quiet, bool force, const std::string& resume_dir) {
   namespace fs = std::filesystem;
@@ -40,6 +46,7 @@ int run_command(const std::string& case_file, const std::vector<std::string>& ov
                                          "overwrite it, --out to choose another folder, or "
                                          "--resume {} to continue it",
                                          folder.string(), folder.string()));
+  if (!resume) print_warnings(c);
   if (!quiet) std::fputs(slamsph::describe_case(c).c_str(), stdout);
   std::fflush(stdout);
   slamsph::RunOptions options;
@@ -205,6 +212,7 @@ int main(int argc, char** argv) {
     if (*run) return run_command(case_file, overrides, out_dir, quiet, force, resume_dir);
     if (*check) {
       const slamsph::Case c = slamsph::load_case(case_file, overrides);
+      print_warnings(c);
       std::fputs(slamsph::describe_case(c).c_str(), stdout);
       return 0;
     }

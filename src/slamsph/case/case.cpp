@@ -217,6 +217,11 @@ Case load_case_from_string(const std::string& toml_text, const std::string& sour
   return load_parsed(toml_text, source_name, overrides);
 }
 
+double Case::air_sound_speed() const {
+  if (air_model == "isentropic") return std::sqrt(air_gamma * atmospheric_pressure / air_density);
+  return air_sound_speed_factor * water_sound_speed;
+}
+
 Case load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error))
@@ -262,6 +267,50 @@ bool is_set(const Case& c, const char* key) {
 
 } // namespace
 
+namespace {
+
+// The riemann scheme's own defaults of the wall geometry, the air and the time step (docs/method.md
+// part 5), and a note for each key that was set but means nothing in the chosen scheme.
+void resolve_scheme_defaults(Case& c) {
+  const bool riemann = c.scheme == "riemann";
+  if (riemann) {
+    if (!is_set(c, "tank.layers")) c.tank_layers = 4;
+    if (!is_set(c, "tank.boundary_spacing_ratio")) c.boundary_spacing_ratio = 1.0;
+    if (!is_set(c, "tank.wall_layer_offset")) c.wall_layer_offset = 0.5;
+    if (!is_set(c, "air.clearance")) c.air_clearance = 1.0;
+    if (!is_set(c, "time.cfl")) c.cfl = 0.3; // stable to 0.35 in air (docs/method.md R6)
+    if (!is_set(c, "air.model")) c.air_model = "isentropic";
+  }
+  c.warnings.clear();
+  const auto unused = [&](std::initializer_list<const char*> keys, const char* reason) {
+    for (const char* key : keys)
+      if (is_set(c, key)) {
+        const auto origin = c.key_origin.find(key);
+        c.warnings.push_back(fmt::format("{}: {} is set but {}",
+                                         origin != c.key_origin.end() ? origin->second : "case",
+                                         key, reason));
+      }
+  };
+  if (riemann)
+    unused({"physics.alpha", "physics.air_alpha", "physics.viscosity_switch", "physics.alpha_min",
+            "physics.switch_decay", "physics.epsilon", "physics.viscosity",
+            "physics.air_wall_viscosity", "physics.water_wall_viscosity",
+            "physics.boundary_coefficient", "physics.wall_core_radius",
+            "physics.wall_core_coefficient", "physics.background_pressure",
+            "tank.particle_mass_scale"},
+           "means nothing with physics.scheme = riemann (no artificial viscosity, dummy-particle "
+           "walls)");
+  else
+    unused({"physics.air_shifting"}, "is used only with physics.scheme = riemann");
+  if (c.air_model == "isentropic")
+    unused({"physics.sound_speed_rule", "physics.air_sound_speed_factor"},
+           "means nothing with air.model = isentropic (c_A = sqrt(gamma_A p_atm / rho_A))");
+  else
+    unused({"physics.atmospheric_pressure"}, "is used only with air.model = isentropic");
+}
+
+} // namespace
+
 void resolve_and_validate(Case& c) {
   const Validator v(c);
 
@@ -273,6 +322,7 @@ void resolve_and_validate(Case& c) {
     v.fail("case.name", "must be a non-empty name of letters, digits, '_', '-' and '.'");
   if (c.name.size() > 100)
     v.fail("case.name", fmt::format("is {} characters long (at most 100)", c.name.size()));
+  resolve_scheme_defaults(c);
   v.within("resolution.dp", c.dp, 1e-5, 1.0);
   if (is_set(c, "tank.width")) v.within("tank.width", c.tank_width, 0.0, 1000.0);
   v.within("tank.lid_height", c.tank_lid_height, 0.0, 1000.0);
@@ -311,6 +361,8 @@ void resolve_and_validate(Case& c) {
   v.within("physics.wall_core_radius", c.wall_core_radius, 0.0, 3.0);
   v.within("physics.wall_core_coefficient", c.wall_core_coefficient, 0.0, 100.0);
   v.within("physics.background_pressure", c.background_pressure, 0.0, 1e9);
+  v.within("physics.atmospheric_pressure", c.atmospheric_pressure, 1.0, 1e9);
+  v.within("physics.air_shifting", c.air_shifting, 0.0, 1.0);
   if (c.background_pressure > 0.0 && !c.air_enabled)
     v.fail("physics.background_pressure",
            "needs air.enabled = true: without air the water has a free surface, which a "

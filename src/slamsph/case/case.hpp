@@ -41,6 +41,7 @@ struct Case {
 
   // [air]
   bool air_enabled = true;
+  std::string air_model = "yan2017"; // yan2017: c_A = c_f c_W | isentropic; derived from scheme
   double air_clearance =
       2.2; // air lattice points closer than this many dp to a solid are removed (§5.2)
 
@@ -54,6 +55,7 @@ struct Case {
   std::string plate_motion = "vertical"; // vertical | fixed
 
   // [physics]
+  std::string scheme = "yan2017"; // yan2017 (the paper's) | riemann (docs/method.md part 5)
   double gravity = 9.81;
   double water_density = 1000.0;
   double air_density = 1.29;
@@ -76,6 +78,8 @@ struct Case {
   double wall_core_radius = 0.0;         // hard core r_c of the wall force [delta_b]; 0: none
   double wall_core_coefficient = 0.02;   // D = coefficient c_a^2 of the hard core
   double background_pressure = 0.0; // P_bg added to both phases' pressure, carried by walls [Pa]
+  double atmospheric_pressure = 101325.0; // p_atm of isentropic air [Pa]
+  double air_shifting = 0.05;             // C of the air's shift -C h^2 sum V grad W (riemann)
 
   // [time]
   double settle_time = 0.2;          // plate held, fluid relaxes; t runs from -settle_time to 0
@@ -110,7 +114,10 @@ struct Case {
   // --- derived quantities (functions of the keys above) ---
   double smoothing_length() const { return h_over_dp * dp; }
   double boundary_spacing() const { return dp / boundary_spacing_ratio; }
-  double air_sound_speed() const { return air_sound_speed_factor * water_sound_speed; }
+  /// c_A: sqrt(gamma_A p_atm / rho_A) for isentropic air, else c_f c_W (the paper's rule).
+  double air_sound_speed() const;
+  /// Notes on keys that were set but mean nothing in the chosen scheme (printed, not fatal).
+  std::vector<std::string> warnings;
   double tank_height() const { return water_depth + tank_lid_height; }
 };
 

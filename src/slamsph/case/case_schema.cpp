@@ -22,10 +22,10 @@ const std::vector<KeySpec>& schema_table() {
       {"tank.lid", &Case::tank_lid, "-", "Close the tank with a lid of boundary particles.",
        nullptr},
       {"tank.layers", &Case::tank_layers, "-", "Number of boundary-particle layers in the walls.",
-       nullptr},
+       "3 with physics.scheme = yan2017, 4 with riemann (2h of dummy particles)"},
       {"tank.boundary_spacing_ratio", &Case::boundary_spacing_ratio, "-",
        "dp / boundary spacing (the paper: 3, i.e. delta_b = dp/3); used for tank and plate.",
-       nullptr},
+       "3 with physics.scheme = yan2017, 1 with riemann"},
       {"tank.particle_mass_scale", &Case::tank_particle_mass_scale, "-",
        "Tank particle mass in units of rho_W delta_b^2 (1: the paper's; 3 holds the impact at "
        "c_W = 14). It enters only the "
@@ -36,7 +36,7 @@ const std::vector<KeySpec>& schema_table() {
        "Distance of the innermost wall layer outside the fluid region, in dp (the first fluid row "
        "sits 0.5 dp inside the region, so 1.35 dp from the layer at the default; docs/method.md "
        "C2).",
-       nullptr},
+       "0.85 with physics.scheme = yan2017, 0.5 with riemann"},
       {"water.enabled", &Case::water_enabled, "-", "Fill the water block.", nullptr},
       {"water.depth", &Case::water_depth, "m",
        "Still-water depth (block height) from the tank bottom.", nullptr},
@@ -49,11 +49,18 @@ const std::vector<KeySpec>& schema_table() {
        nullptr},
       {"air.enabled", &Case::air_enabled, "-",
        "Fill the rest of the tank with air (the with/without-air switch).", nullptr},
+      {"air.model",
+       &Case::air_model,
+       "-",
+       "Air's equation of state: yan2017, Tait with c_A = c_f c_W (the paper's rule); isentropic, "
+       "p = p_atm [(rho/rho_A)^gamma_A - 1], c_A = sqrt(gamma_A p_atm / rho_A), about 331 m/s.",
+       "yan2017 with physics.scheme = yan2017, isentropic with riemann",
+       {"yan2017", "isentropic"}},
       {"air.clearance", &Case::air_clearance, "dp",
        "Air lattice points closer than this to a solid surface (tank inner layer, plate box) are "
        "left out (method.md §1.11, "
        "§5.2).",
-       nullptr},
+       "2.2 with physics.scheme = yan2017, 1.0 with riemann"},
       {"plate.enabled", &Case::plate_enabled, "-", "Include the falling plate.", nullptr},
       {"plate.width", &Case::plate_width, "m", "Plate width B.", nullptr},
       {"plate.thickness", &Case::plate_thickness, "m",
@@ -74,6 +81,14 @@ const std::vector<KeySpec>& schema_table() {
        "held.",
        nullptr,
        {"vertical", "fixed"}},
+      {"physics.scheme",
+       &Case::scheme,
+       "-",
+       "yan2017: the paper's multi-fluid WCSPH with artificial viscosity and boundary-force walls "
+       "(method.md part 1); riemann: Riemann pair pressures with limited dissipation, walls of "
+       "dummy particles that carry pressure, particle shifting in air (docs/method.md part 5).",
+       nullptr,
+       {"yan2017", "riemann"}},
       {"physics.gravity", &Case::gravity, "m/s^2", "Gravitational acceleration (acts along -y).",
        nullptr},
       {"physics.water_density", &Case::water_density, "kg/m^3", "Rest density of water.", nullptr},
@@ -147,7 +162,15 @@ const std::vector<KeySpec>& schema_table() {
       {"time.damping_rate", &Case::damping_rate, "1/s",
        "Damping rate: v <- v exp(-rate dt) each step while damping.", nullptr},
       {"time.end", &Case::end_time, "s", "Simulated time after release.", nullptr},
-      {"time.cfl", &Case::cfl, "-", "dt = cfl min(h / c_phase) (method.md §1.9).", nullptr},
+      {"physics.atmospheric_pressure", &Case::atmospheric_pressure, "Pa",
+       "p_atm of isentropic air (air.model = isentropic).", nullptr},
+      {"physics.air_shifting", &Case::air_shifting, "-",
+       "C of the air particles' shift each step, dx = -C h^2 sum_b V_b grad W_ab over all "
+       "neighbours (physics.scheme = riemann; 0: none; docs/method.md R5).",
+       nullptr},
+      {"time.cfl", &Case::cfl, "-",
+       "dt = cfl min(h / c_phase) (method.md §1.9); riemann: cfl h / max(c + |v|).",
+       "0.5 with physics.scheme = yan2017, 0.3 with riemann"},
       {"time.acceleration_factor", &Case::acceleration_factor, "-",
        "dt <= factor sqrt(h / max|a|); 0 disables the limit.", nullptr},
       {"time.stop_after_touchdown", &Case::stop_after_touchdown, "-",

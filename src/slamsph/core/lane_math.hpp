@@ -17,6 +17,10 @@ namespace slamsph {
 SLAMSPH_LANE_FUNCTION double maximum(double a, double b) {
   return a < b ? b : a;
 }
+// min(a, b) as std::min: b < a ? b : a
+SLAMSPH_LANE_FUNCTION double minimum(double a, double b) {
+  return b < a ? b : a;
+}
 SLAMSPH_LANE_FUNCTION double absolute(double a) {
   return std::abs(a);
 }

@@ -1,6 +1,7 @@
 #include "slamsph/solver/fluid_pairs.hpp"
 
 #include "slamsph/physics/fluid_terms.hpp"
+#include "slamsph/physics/riemann_terms.hpp"
 
 #include <algorithm>
 #include <array>
@@ -126,6 +127,34 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
                                  int range_count, CandidatePhases candidate_phases) {
   return sum_fluid_pairs(pair_build_in_use(), fields, constants, kernel, particle, ranges,
                          range_count, candidate_phases);
+}
+
+FluidPairSums<2> sum_riemann_pairs(PairBuild build, const FluidPairFields<2>& fields,
+                                   const RiemannPairConstants<double>& constants,
+                                   const WendlandC2<2>& kernel,
+                                   const FluidPairParticle<2>& particle,
+                                   const CandidateRange* ranges, int range_count) {
+  switch (build) {
+#if defined(SLAMSPH_PAIR_BUILDS_X86)
+  case PairBuild::avx512:
+    return avx512::riemann_gather(fields, constants, kernel, particle, ranges, range_count);
+  case PairBuild::avx2:
+    return avx2::riemann_gather(fields, constants, kernel, particle, ranges, range_count);
+#endif
+  case PairBuild::baseline:
+    return baseline::riemann_gather(fields, constants, kernel, particle, ranges, range_count);
+  default:
+    throw std::logic_error("sum_riemann_pairs: a build this binary does not have");
+  }
+}
+
+FluidPairSums<2> sum_riemann_pairs(const FluidPairFields<2>& fields,
+                                   const RiemannPairConstants<double>& constants,
+                                   const WendlandC2<2>& kernel,
+                                   const FluidPairParticle<2>& particle,
+                                   const CandidateRange* ranges, int range_count) {
+  return sum_riemann_pairs(pair_build_in_use(), fields, constants, kernel, particle, ranges,
+                           range_count);
 }
 
 } // namespace slamsph

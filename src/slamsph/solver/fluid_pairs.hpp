@@ -7,6 +7,7 @@
 #include "slamsph/core/vec.hpp"
 #include "slamsph/neighbors/cell_grid.hpp"
 #include "slamsph/physics/kernel.hpp"
+#include "slamsph/physics/riemann_terms.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -59,6 +60,7 @@ template <int Dim>
 struct FluidPairSums {
   Vec<Dim> acceleration;     // -sum_b m_b [ ... ] grad_a W_ab (paper eq. 3)
   double density_rate = 0.0; // rho_a sum_b (m_b / rho_b) v_ab . grad_a W_ab (paper eq. 1)
+  Vec<Dim> volume_gradient;  // sum_b V_b grad_a W_ab (the riemann scheme's shifting; else 0)
 };
 
 /// What the caller knows of the candidates' phases: `any`, or `own_only` where every candidate in
@@ -90,5 +92,18 @@ FluidPairSums<2> sum_fluid_pairs(PairBuild build, const FluidPairFields<2>& fiel
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count,
                                  CandidatePhases candidate_phases = CandidatePhases::any);
+
+/// The sums of the riemann scheme's pair terms (physics/riemann_terms.hpp) of particle a over the
+/// candidates in `ranges`, with the build in use or a given one. (fields.nu is not read.)
+FluidPairSums<2> sum_riemann_pairs(const FluidPairFields<2>& fields,
+                                   const RiemannPairConstants<double>& constants,
+                                   const WendlandC2<2>& kernel,
+                                   const FluidPairParticle<2>& particle,
+                                   const CandidateRange* ranges, int range_count);
+FluidPairSums<2> sum_riemann_pairs(PairBuild build, const FluidPairFields<2>& fields,
+                                   const RiemannPairConstants<double>& constants,
+                                   const WendlandC2<2>& kernel,
+                                   const FluidPairParticle<2>& particle,
+                                   const CandidateRange* ranges, int range_count);
 
 } // namespace slamsph

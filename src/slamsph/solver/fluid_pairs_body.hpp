@@ -45,72 +45,21 @@ FluidPairState<T> pair_state_of_a(const FluidPairParticle<Dim>& particle,
 #include "slamsph/solver/fluid_pairs_avx512.hpp"
 #endif
 
-// The sum of particle a's pair terms over every candidate. OwnPhaseOnly: every candidate is of
-// a's phase (CandidatePhases::own_only).
-template <int Dim, bool ApproachingOnly, bool NuPerParticle, bool OwnPhaseOnly>
-[[gnu::always_inline]] inline FluidPairSums<Dim>
-fluid_pair_sum_of(const FluidPairFields<Dim>& fields, const FluidPairConstants& constants,
-                  const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
-                  const CandidateRange* ranges, int range_count) {
+// The compiled lane loop: add_pair(lane, b, in_range) for every candidate b in `ranges`, 8 lanes
+// at a time (in_range 1, or 0 for a lane that only pads a range's last group), leaving out the
+// groups with no candidate within reach of x_a.
+// A group with none adds exactly nothing (its other lanes, the padding of a range's last group,
+// are weighted 0): beyond 2h (1 + 1e-4) the kernel's s = 1 - r/(2h) is negative in every lane (r
+// and r/(2h) are within a few units of the last place of exact), so grad_a W_ab = 0 and every term
+// is +0 or -0; a running sum starts at +0 and so is never -0, and adding a zero leaves it
+// unchanged. The test takes the minimum of |x_ab|^2 over the lanes, x_ab as the pair terms form
+// it (gather_avx512 compares them as one mask).
+template <int Dim, class AddPair>
+[[gnu::always_inline]] inline void
+for_each_candidate_lane(const Vec<Dim>* position, std::size_t n, const Vec<Dim>& x_a,
+                        double skip_radius_squared, const CandidateRange* ranges, int range_count,
+                        AddPair&& add_pair) {
   constexpr int lanes = pair_lanes;
-#if defined(SLAMSPH_PAIR_AVX512)
-  if constexpr (Dim == 2) {
-    if (fields.count >= static_cast<std::size_t>(lanes))
-      return gather_avx512<ApproachingOnly, NuPerParticle, OwnPhaseOnly>(
-          fields, constants, kernel, particle, ranges, range_count);
-  }
-#endif
-  const Vec<Dim>* position = fields.position;
-  const Vec<Dim>* velocity = fields.velocity;
-  const double* density = fields.density;
-  const double* inverse_density = fields.inverse_density;
-  const double* pressure = fields.pressure;
-  const double* nu = fields.nu;
-  const double* phase_index = fields.phase_index;
-  const Vec<Dim> x_a = particle.position;
-  const Vec<Dim> v_a = particle.velocity;
-  const double phase_a = particle.phase_index;
-  // local copies: a select between two loads from memory would keep a branch in the loop
-  const Yan2017PairConstants<double> terms = pair_term_constants<double>(constants);
-  const FluidPairState<double> state_a = pair_state_of_a<double>(particle, constants);
-  const double own_nu = constants.own_nu, other_nu = constants.other_nu;
-
-  std::array<std::array<double, lanes>, Dim> acceleration_lanes{};
-  std::array<double, lanes> density_rate_lanes{};
-  // One candidate b in one lane; in_range is 1, or 0 for a lane that only pads a group.
-  const auto add_pair = [&](int lane, std::size_t b, double in_range)
-      __attribute__((always_inline)) {
-    std::array<double, Dim> x_ab;
-    for (int d = 0; d < Dim; ++d)
-      x_ab[d] = x_a[d] - position[b][d];
-    double r_squared = 0.0;
-    for (int d = 0; d < Dim; ++d)
-      r_squared += x_ab[d] * x_ab[d];
-    const double r = std::sqrt(r_squared);
-    // grad_a W_ab = grad_factor x_ab: zero outside the support, and x_ab = 0 for b = a
-    const double grad_factor = in_range * kernel.gradient_factor_unchecked(r);
-    double v_dot_x = 0.0;
-    for (int d = 0; d < Dim; ++d)
-      v_dot_x += (v_a[d] - velocity[b][d]) * x_ab[d];
-    const bool like_phase = OwnPhaseOnly || phase_index[b] == phase_a;
-    // (without the viscosity switch nu is the phase's: a select, as for the mass)
-    const double nu_b = NuPerParticle ? nu[b] : (like_phase ? own_nu : other_nu);
-    const FluidPairState<double> state_b{density[b], inverse_density[b], pressure[b], nu_b};
-    const FluidPairRates<double> rates = yan2017_fluid_pair<ApproachingOnly, OwnPhaseOnly>(
-        terms, state_a, state_b, like_phase, r, grad_factor, v_dot_x);
-    density_rate_lanes[lane] += rates.density_rate;
-    for (int d = 0; d < Dim; ++d)
-      acceleration_lanes[d][lane] -= rates.force_factor * x_ab[d];
-  };
-
-  // Whether any of the candidates in lanes [lane_first, lane_end) of the group that starts at
-  // `group` lies within 2h (1 + 1e-4) of a, by x_ab as the pair terms form it (the minimum over
-  // the lanes; gather_avx512 compares them as one mask). A group with none is skipped: it adds
-  // exactly nothing (its other lanes, the padding of a range's last group, are weighted 0).
-  // Beyond that radius the kernel's s = 1 - r/(2h) is negative in every lane (r and r/(2h) are
-  // within a few units of the last place of exact), so grad_a W_ab = 0 and every term is +0 or
-  // -0; a running sum starts at +0 and so is never -0, and adding a zero leaves it unchanged.
-  const double skip_radius_squared = skip_radius_squared_of(kernel);
   const auto any_near = [&](std::size_t group, int lane_first, int lane_end)
       __attribute__((always_inline)) {
     double closest_squared = std::numeric_limits<double>::infinity();
@@ -137,7 +86,6 @@ fluid_pair_sum_of(const FluidPairFields<Dim>& fields, const FluidPairConstants& 
     return closest_squared < skip_radius_squared;
   };
 
-  const std::size_t n = fields.count;
   for (int range = 0; range < range_count; ++range) {
     const std::size_t end = ranges[range].end;
     std::size_t first = ranges[range].begin; // 64-bit indices: the loads are seen as contiguous
@@ -169,14 +117,138 @@ fluid_pair_sum_of(const FluidPairFields<Dim>& fields, const FluidPairConstants& 
         add_pair(lane, first + static_cast<std::size_t>(lane), 1.0);
     }
   }
+}
 
-  // the lanes' partial sums in lane order
-  FluidPairSums<Dim> sums;
-  for (int lane = 0; lane < lanes; ++lane) {
+// The lanes' partial sums in lane order.
+template <int Dim>
+[[gnu::always_inline]] inline Vec<Dim>
+sum_of_lanes(const std::array<std::array<double, pair_lanes>, Dim>& lanes) {
+  Vec<Dim> sum;
+  for (int lane = 0; lane < pair_lanes; ++lane)
     for (int d = 0; d < Dim; ++d)
-      sums.acceleration[d] += acceleration_lanes[d][lane];
-    sums.density_rate += density_rate_lanes[lane];
+      sum[d] += lanes[d][lane];
+  return sum;
+}
+[[gnu::always_inline]] inline double sum_of_lanes(const std::array<double, pair_lanes>& lanes) {
+  double sum = 0.0;
+  for (int lane = 0; lane < pair_lanes; ++lane)
+    sum += lanes[lane];
+  return sum;
+}
+
+// The sum of particle a's yan2017 pair terms over every candidate. OwnPhaseOnly: every candidate
+// is of a's phase (CandidatePhases::own_only).
+template <int Dim, bool ApproachingOnly, bool NuPerParticle, bool OwnPhaseOnly>
+[[gnu::always_inline]] inline FluidPairSums<Dim>
+fluid_pair_sum_of(const FluidPairFields<Dim>& fields, const FluidPairConstants& constants,
+                  const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
+                  const CandidateRange* ranges, int range_count) {
+#if defined(SLAMSPH_PAIR_AVX512)
+  if constexpr (Dim == 2) {
+    if (fields.count >= static_cast<std::size_t>(pair_lanes))
+      return gather_avx512<ApproachingOnly, NuPerParticle, OwnPhaseOnly>(
+          fields, constants, kernel, particle, ranges, range_count);
   }
+#endif
+  const Vec<Dim>* position = fields.position;
+  const Vec<Dim>* velocity = fields.velocity;
+  const double* density = fields.density;
+  const double* inverse_density = fields.inverse_density;
+  const double* pressure = fields.pressure;
+  const double* nu = fields.nu;
+  const double* phase_index = fields.phase_index;
+  const Vec<Dim> x_a = particle.position;
+  const Vec<Dim> v_a = particle.velocity;
+  const double phase_a = particle.phase_index;
+  // local copies: a select between two loads from memory would keep a branch in the loop
+  const Yan2017PairConstants<double> terms = pair_term_constants<double>(constants);
+  const FluidPairState<double> state_a = pair_state_of_a<double>(particle, constants);
+  const double own_nu = constants.own_nu, other_nu = constants.other_nu;
+
+  std::array<std::array<double, pair_lanes>, Dim> acceleration_lanes{};
+  std::array<double, pair_lanes> density_rate_lanes{};
+  // One candidate b in one lane; in_range is 1, or 0 for a lane that only pads a group.
+  const auto add_pair = [&](int lane, std::size_t b, double in_range)
+      __attribute__((always_inline)) {
+    std::array<double, Dim> x_ab;
+    for (int d = 0; d < Dim; ++d)
+      x_ab[d] = x_a[d] - position[b][d];
+    double r_squared = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      r_squared += x_ab[d] * x_ab[d];
+    const double r = std::sqrt(r_squared);
+    // grad_a W_ab = grad_factor x_ab: zero outside the support, and x_ab = 0 for b = a
+    const double grad_factor = in_range * kernel.gradient_factor_unchecked(r);
+    double v_dot_x = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      v_dot_x += (v_a[d] - velocity[b][d]) * x_ab[d];
+    const bool like_phase = OwnPhaseOnly || phase_index[b] == phase_a;
+    // (without the viscosity switch nu is the phase's: a select, as for the mass)
+    const double nu_b = NuPerParticle ? nu[b] : (like_phase ? own_nu : other_nu);
+    const FluidPairState<double> state_b{density[b], inverse_density[b], pressure[b], nu_b};
+    const FluidPairRates<double> rates = yan2017_fluid_pair<ApproachingOnly, OwnPhaseOnly>(
+        terms, state_a, state_b, like_phase, r, grad_factor, v_dot_x);
+    density_rate_lanes[lane] += rates.density_rate;
+    for (int d = 0; d < Dim; ++d)
+      acceleration_lanes[d][lane] -= rates.force_factor * x_ab[d];
+  };
+  for_each_candidate_lane<Dim>(position, fields.count, x_a, skip_radius_squared_of(kernel), ranges,
+                               range_count, add_pair);
+  FluidPairSums<Dim> sums;
+  sums.acceleration = sum_of_lanes<Dim>(acceleration_lanes);
+  sums.density_rate = sum_of_lanes(density_rate_lanes);
+  return sums;
+}
+
+// The sum of particle a's Riemann pair terms (physics/riemann_terms.hpp) over every candidate.
+template <int Dim>
+[[gnu::always_inline]] inline FluidPairSums<Dim>
+riemann_pair_sum_of(const FluidPairFields<Dim>& fields, const RiemannPairConstants<double>& terms,
+                    const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
+                    const CandidateRange* ranges, int range_count) {
+  const Vec<Dim>* position = fields.position;
+  const Vec<Dim>* velocity = fields.velocity;
+  const double* density = fields.density;
+  const double* inverse_density = fields.inverse_density;
+  const double* pressure = fields.pressure;
+  const double* phase_index = fields.phase_index;
+  const Vec<Dim> x_a = particle.position;
+  const Vec<Dim> v_a = particle.velocity;
+  const double phase_a = particle.phase_index;
+  const RiemannPairConstants<double> k = terms;
+  const RiemannPairState<double> state_a{particle.density, particle.inverse_density,
+                                         particle.pressure};
+  std::array<std::array<double, pair_lanes>, Dim> acceleration_lanes{}, volume_gradient_lanes{};
+  std::array<double, pair_lanes> density_rate_lanes{};
+  const auto add_pair = [&](int lane, std::size_t b, double in_range)
+      __attribute__((always_inline)) {
+    std::array<double, Dim> x_ab;
+    for (int d = 0; d < Dim; ++d)
+      x_ab[d] = x_a[d] - position[b][d];
+    double r_squared = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      r_squared += x_ab[d] * x_ab[d];
+    const double r = std::sqrt(r_squared);
+    const double grad_factor = in_range * kernel.gradient_factor_unchecked(r);
+    double v_dot_x = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      v_dot_x += (v_a[d] - velocity[b][d]) * x_ab[d];
+    const bool like_phase = phase_index[b] == phase_a;
+    const RiemannPairState<double> state_b{density[b], inverse_density[b], pressure[b]};
+    const RiemannPairRates<double> rates =
+        riemann_fluid_pair(k, state_a, state_b, like_phase, r, grad_factor, v_dot_x);
+    density_rate_lanes[lane] += rates.density_rate;
+    for (int d = 0; d < Dim; ++d) {
+      acceleration_lanes[d][lane] -= rates.force_factor * x_ab[d];
+      volume_gradient_lanes[d][lane] += rates.volume_gradient_factor * x_ab[d];
+    }
+  };
+  for_each_candidate_lane<Dim>(position, fields.count, x_a, skip_radius_squared_of(kernel), ranges,
+                               range_count, add_pair);
+  FluidPairSums<Dim> sums;
+  sums.acceleration = sum_of_lanes<Dim>(acceleration_lanes);
+  sums.density_rate = sum_of_lanes(density_rate_lanes);
+  sums.volume_gradient = sum_of_lanes<Dim>(volume_gradient_lanes);
   return sums;
 }
 
@@ -213,4 +285,11 @@ FluidPairSums<2> gather(const FluidPairFields<2>& fields, const FluidPairConstan
                                                      range_count, candidate_phases)
              : fluid_pair_sum_of_phases<false, false>(fields, constants, kernel, particle, ranges,
                                                       range_count, candidate_phases);
+}
+
+FluidPairSums<2> riemann_gather(const FluidPairFields<2>& fields,
+                                const RiemannPairConstants<double>& constants,
+                                const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
+                                const CandidateRange* ranges, int range_count) {
+  return riemann_pair_sum_of<2>(fields, constants, kernel, particle, ranges, range_count);
 }

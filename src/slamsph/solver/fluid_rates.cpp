@@ -42,36 +42,43 @@ CandidatePhases phases_of_candidates(const std::vector<Phase>& phase, Phase own,
 
 } // namespace
 
-// The sum order per particle is fixed, so results do not depend on threads.
+// The scheme's pair sum and wall model, each pass's switches out of its loops.
 template <int Dim>
-template <bool ApproachingOnly>
-void Solver<Dim>::compute_fluid_rates(double dt) {
-  auto& f = scene_.fluid;
-  const auto& s = scene_.solids;
-  const std::size_t n = f.size();
-  const double h = settings_.smoothing_length;
-  const double support_squared = 4.0 * h * h;
-  std::array<double, phase_count> nu_per_alpha{}, mass{};
-  for (int p = 0; p < phase_count; ++p) {
-    nu_per_alpha[p] = phase_nu_per_alpha(p); // nu_i = alpha_i h c_i / 8
-    mass[p] = scene_.phases[p].particle_mass;
+void Solver<Dim>::compute_rates(double dt) {
+  const FluidPairFields<Dim> fields = pair_fields();
+  const auto& kernel = kernel_;
+  if (settings_.scheme == Scheme::riemann) {
+    const std::array<RiemannPairConstants<double>, phase_count> constants =
+        riemann_pair_constants();
+    const auto riemann_pairs = [&](std::size_t a, const CandidateRange* ranges, int range_count,
+                                   CandidatePhases) {
+      return sum_riemann_pairs(fields, constants[static_cast<std::size_t>(scene_.fluid.phase[a])],
+                               kernel, pair_particle(a), ranges, range_count);
+    };
+    compute_fluid_rates<false>(dt, riemann_wall_, riemann_pairs);
+    compute_solid_reactions<false>(riemann_wall_);
+  } else {
+    const bool approaching_only = settings_.viscosity_approaching_only;
+    const std::array<FluidPairConstants, phase_count> constants =
+        yan2017_pair_constants(approaching_only);
+    const auto yan2017_pairs = [&](std::size_t a, const CandidateRange* ranges, int range_count,
+                                   CandidatePhases candidate_phases) {
+      return sum_fluid_pairs(fields, constants[static_cast<std::size_t>(scene_.fluid.phase[a])],
+                             kernel, pair_particle(a), ranges, range_count, candidate_phases);
+    };
+    if (approaching_only) {
+      compute_fluid_rates<true>(dt, wall_, yan2017_pairs);
+      compute_solid_reactions<true>(wall_);
+    } else {
+      compute_fluid_rates<false>(dt, wall_, yan2017_pairs);
+      compute_solid_reactions<false>(wall_);
+    }
   }
-  static_assert(phase_count == 2, "the pair sum selects between a particle's phase and the other");
-  std::array<FluidPairConstants, phase_count> pair_constants{}; // by the phase of particle a
-  for (int p = 0; p < phase_count; ++p) {
-    FluidPairConstants& k = pair_constants[static_cast<std::size_t>(p)];
-    k.own_mass = mass[p];
-    k.other_mass = mass[1 - p];
-    k.unlike_interface_coefficient = interface_coefficient(
-        settings_.epsilon, scene_.phases[p].rest_density, scene_.phases[1 - p].rest_density);
-    k.r_min = settings_.boundary.r_min;
-    k.eight_over_smoothing_length = 8.0 / h;
-    k.approaching_only = ApproachingOnly;
-    k.background_pressure = scene_.phases[p].background_pressure;
-    // nu_b of either phase without the viscosity switch
-    k.own_nu = scene_.phases[p].alpha * nu_per_alpha[p];
-    k.other_nu = scene_.phases[1 - p].alpha * nu_per_alpha[1 - p];
-  }
+}
+
+template <int Dim>
+FluidPairFields<Dim> Solver<Dim>::pair_fields() const {
+  const auto& f = scene_.fluid;
   FluidPairFields<Dim> fields;
   fields.position = f.position.data();
   fields.velocity = f.velocity_predicted.data();
@@ -80,21 +87,78 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
   fields.pressure = f.pressure.data();
   fields.nu = settings_.viscosity_switch ? nu_.data() : nullptr;
   fields.phase_index = phase_index_.data();
-  fields.count = n;
-  const auto& kernel = kernel_;
-  const auto& wall = wall_;
+  fields.count = f.size();
+  return fields;
+}
+
+template <int Dim>
+FluidPairParticle<Dim> Solver<Dim>::pair_particle(std::size_t a) const {
+  const auto& f = scene_.fluid;
+  const int phase_a = static_cast<int>(f.phase[a]);
+  return {f.position[a],    f.velocity_predicted[a],
+          f.density_mid[a], 1.0 / f.density_mid[a],
+          f.pressure[a],    alpha_of(a) * phase_nu_per_alpha(phase_a),
+          double(phase_a)};
+}
+
+template <int Dim>
+std::array<FluidPairConstants, phase_count>
+Solver<Dim>::yan2017_pair_constants(bool approaching_only) const {
+  static_assert(phase_count == 2, "the pair sum selects between a particle's phase and the other");
+  std::array<FluidPairConstants, phase_count> pair_constants{}; // by the phase of particle a
+  for (int p = 0; p < phase_count; ++p) {
+    const PhaseConstants& own = scene_.phases[p];
+    const PhaseConstants& other = scene_.phases[1 - p];
+    FluidPairConstants& k = pair_constants[static_cast<std::size_t>(p)];
+    k.own_mass = own.particle_mass;
+    k.other_mass = other.particle_mass;
+    k.unlike_interface_coefficient =
+        interface_coefficient(settings_.epsilon, own.rest_density, other.rest_density);
+    k.r_min = settings_.boundary.r_min;
+    k.eight_over_smoothing_length = 8.0 / settings_.smoothing_length;
+    k.approaching_only = approaching_only;
+    k.background_pressure = own.background_pressure;
+    // nu_b of either phase without the viscosity switch: alpha_i (h c_i / 8)
+    k.own_nu = own.alpha * phase_nu_per_alpha(p);
+    k.other_nu = other.alpha * phase_nu_per_alpha(1 - p);
+  }
+  return pair_constants;
+}
+
+template <int Dim>
+std::array<RiemannPairConstants<double>, phase_count> Solver<Dim>::riemann_pair_constants() const {
+  std::array<RiemannPairConstants<double>, phase_count> pair_constants{};
+  for (int p = 0; p < phase_count; ++p) {
+    const PhaseConstants& own = scene_.phases[p];
+    const PhaseConstants& other = scene_.phases[1 - p];
+    const double own_impedance = own.rest_density * own.sound_speed;
+    const double other_impedance = other.rest_density * other.sound_speed;
+    // c~ = (Z_a + Z_b) / (rho0_a + rho0_b): c of the phase for a like pair
+    const double unlike_sound_speed =
+        (own_impedance + other_impedance) / (own.rest_density + other.rest_density);
+    pair_constants[static_cast<std::size_t>(p)] = {
+        own.particle_mass,     other.particle_mass,      own_impedance,           other_impedance,
+        3.0 / own.sound_speed, 3.0 / unlike_sound_speed, settings_.boundary.r_min};
+  }
+  return pair_constants;
+}
+
+// The sum order per particle is fixed, so results do not depend on threads.
+template <int Dim>
+template <bool ApproachingOnly, class Wall, class PairSum>
+void Solver<Dim>::compute_fluid_rates(double dt, const Wall& wall, const PairSum& pair_sum) {
+  constexpr bool riemann = std::is_same_v<Wall, RiemannWall<Dim>>;
+  auto& f = scene_.fluid;
+  const auto& s = scene_.solids;
+  const std::size_t n = f.size();
+  const double h = settings_.smoothing_length;
+  const double support_squared = 4.0 * h * h;
+  if constexpr (riemann) volume_gradient_.resize(n);
   const std::array<WallPhase, phase_count> wall_phase = wall_phases();
   const Vec<Dim> gravity = settings_.gravity;
   const double closest_squared = settings_.min_solid_distance * settings_.min_solid_distance;
   std::size_t first_too_close = n; // lowest index, so the report does not depend on threads
   double closest_r2 = std::numeric_limits<double>::infinity();
-  const auto pair_particle = [&](std::size_t a) {
-    const int phase_a = static_cast<int>(f.phase[a]);
-    return FluidPairParticle<Dim>{f.position[a],    f.velocity_predicted[a],
-                                  f.density_mid[a], 1.0 / f.density_mid[a],
-                                  f.pressure[a],    alpha_of(a) * nu_per_alpha[phase_a],
-                                  double(phase_a)};
-  };
 
   // Cell by cell: the stencil ranges of a cell serve all its particles (the solid grid has the
   // fluid grid's cells), in chunks of 256 cells (neighbouring particles written by different
@@ -146,12 +210,11 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
         for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
           const int phase_a = static_cast<int>(f.phase[a]);
           const FluidPairSums<Dim> pair_sums =
-              sum_fluid_pairs(fields, pair_constants[static_cast<std::size_t>(phase_a)], kernel,
-                              pair_particle(a), ranges.data(), range_count, candidate_phases);
+              pair_sum(a, ranges.data(), range_count, candidate_phases);
 
           // the fluid-solid terms, where the cell has solid neighbours (what they read of a is
           // loaded only there: most cells have none)
-          Vec<Dim> solid_acceleration{};
+          WallRates<Dim> wall_rates;
           if (solid_range_count > 0) {
             const Vec<Dim> x_a = f.position[a];
             const WallPairFluid<Dim> fluid_a = wall_pair_fluid(a, wall_phase);
@@ -163,16 +226,23 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
                 if (r2 >= support_squared) continue;
                 closest_r2 = std::min(closest_r2, r2);
                 if (r2 < closest_squared) first_too_close = std::min(first_too_close, a);
-                wall.template add_fluid_acceleration<ApproachingOnly>(
-                    solid_acceleration, fluid_a, wall_pair_solid(k), x_ak, std::sqrt(r2));
+                wall.template add_fluid_rates<ApproachingOnly>(
+                    wall_rates, fluid_a, wall_pair_solid(k), x_ak, std::sqrt(r2));
               }
           }
 
+          const Vec<Dim>& solid_acceleration = wall_rates.acceleration;
           f.acceleration[a] = pair_sums.acceleration + solid_acceleration + gravity;
-          f.density_rate[a] = pair_sums.density_rate;
+          if constexpr (riemann) {
+            f.density_rate[a] = pair_sums.density_rate + wall_rates.density_rate;
+            volume_gradient_[a] = pair_sums.volume_gradient + wall_rates.volume_gradient;
+          } else {
+            f.density_rate[a] = pair_sums.density_rate;
+          }
           if (solid_range_count > 0) {
             const Vec<Dim> end_velocity = kicked_velocity(a, dt, damping);
-            power += mass[phase_a] * dot(solid_acceleration, 0.5 * (f.velocity[a] + end_velocity));
+            power += scene_.phases[phase_a].particle_mass *
+                     dot(solid_acceleration, 0.5 * (f.velocity[a] + end_velocity));
           }
         }
       }
@@ -186,7 +256,11 @@ void Solver<Dim>::compute_fluid_rates(double dt) {
                                                settings_.min_solid_distance));
 }
 
-template void Solver<2>::compute_fluid_rates<false>(double);
-template void Solver<2>::compute_fluid_rates<true>(double);
+template void Solver<2>::compute_rates(double);
+template FluidPairFields<2> Solver<2>::pair_fields() const;
+template FluidPairParticle<2> Solver<2>::pair_particle(std::size_t) const;
+template std::array<FluidPairConstants, phase_count> Solver<2>::yan2017_pair_constants(bool) const;
+template std::array<RiemannPairConstants<double>, phase_count>
+Solver<2>::riemann_pair_constants() const;
 
 } // namespace slamsph

@@ -38,6 +38,13 @@ SolverSettings<2> solver_settings(const Case& c) {
   s.damping_rate = c.damping_rate;
   s.min_solid_distance = c.min_solid_distance * c.boundary_spacing();
   s.viscosity_switch = c.viscosity_switch == "morris_monaghan";
+  s.scheme = c.scheme == "riemann" ? Scheme::riemann : Scheme::yan2017;
+  s.air_shifting = c.air_shifting;
+  s.wall_volume = c.boundary_spacing() * c.boundary_spacing();
+  if (s.scheme == Scheme::riemann) { // no artificial viscosity in this scheme
+    s.viscosity_switch = false;
+    s.viscosity_approaching_only = false;
+  }
   s.alpha_min = c.alpha_min;
   s.switch_decay = c.switch_decay;
   return s;
@@ -46,7 +53,9 @@ SolverSettings<2> solver_settings(const Case& c) {
 template <int Dim>
 Solver<Dim>::Solver(Scene<Dim> scene, const SolverSettings<Dim>& settings)
     : scene_(std::move(scene)), settings_(settings), kernel_(settings.smoothing_length),
-      wall_(settings.boundary, kernel_, has_background_pressure()), time_(settings.start_time) {
+      wall_(settings.boundary, kernel_, has_background_pressure()),
+      riemann_wall_(kernel_, settings.wall_volume, settings.gravity, settings.boundary.r_min),
+      time_(settings.start_time) {
   const double support = kernel_.support_radius();
   fluid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
   solid_grid_ = CellGrid<Dim>(scene_.domain_lower, scene_.domain_upper, support);
@@ -84,6 +93,27 @@ template <int Dim>
 double Solver<Dim>::next_time_step() const {
   const double h = settings_.smoothing_length;
   double dt = settings_.cfl * h / max_sound_speed_;
+  if (settings_.scheme == Scheme::riemann) {
+    // dt = cfl h / max_phase(c + |v|_max) (R6): the largest signal speed of either phase
+    const auto& f = scene_.fluid;
+    // (-1: no particle of the phase, whose sound speed then sets nothing)
+    double water_speed_squared = -1.0, air_speed_squared = -1.0;
+#pragma omp parallel for schedule(static) reduction(max : water_speed_squared, air_speed_squared)
+    for (std::size_t a = 0; a < f.size(); ++a) {
+      const double speed_squared = dot(f.velocity[a], f.velocity[a]);
+      if (f.phase[a] == Phase::water)
+        water_speed_squared = std::max(water_speed_squared, speed_squared);
+      else
+        air_speed_squared = std::max(air_speed_squared, speed_squared);
+    }
+    const auto signal_speed_of = [&](Phase phase, double speed_squared) {
+      return speed_squared < 0.0 ? 0.0
+                                 : scene_.phase_of(phase).sound_speed + std::sqrt(speed_squared);
+    };
+    const double signal_speed = std::max(signal_speed_of(Phase::water, water_speed_squared),
+                                         signal_speed_of(Phase::air, air_speed_squared));
+    if (signal_speed > 0.0) dt = settings_.cfl * h / signal_speed;
+  }
   if (settings_.acceleration_factor > 0.0) {
     double max_acceleration = 0.0; // a maximum: the same for any thread count
     const auto& acc = scene_.fluid.acceleration;
@@ -137,13 +167,7 @@ template <int Dim>
 void Solver<Dim>::evaluate_forces(double dt) {
   build_neighbours();
   compute_pressure();
-  if (settings_.viscosity_approaching_only) {
-    compute_fluid_rates<true>(dt);
-    compute_solid_reactions<true>();
-  } else {
-    compute_fluid_rates<false>(dt);
-    compute_solid_reactions<false>();
-  }
+  compute_rates(dt);
   compute_body_accelerations();
 }
 
@@ -209,6 +233,9 @@ StateFaults Solver<Dim>::kick_and_drift(double dt) {
   const double half = 0.5 * dt;
   const double damping = velocity_damping(dt);
   const bool switched = settings_.viscosity_switch;
+  const bool shifting = settings_.scheme == Scheme::riemann && settings_.air_shifting > 0.0;
+  const double shift_scale =
+      settings_.air_shifting * settings_.smoothing_length * settings_.smoothing_length;
   // With the kick, the checks of check_state on the new state, in the same pass
   // (each thread's lowest offenders, then the lowest of all: the same for any threads)
   std::vector<StateFaults> faults_of_thread(static_cast<std::size_t>(omp_get_max_threads()),
@@ -220,6 +247,9 @@ StateFaults Solver<Dim>::kick_and_drift(double dt) {
       const double eps = dt * f.density_rate[a] / f.density_mid[a];
       f.density[a] *= (2.0 + eps) / (2.0 - eps);
     }
+    if (shifting) // the air's shift, R5: x_a -= C h^2 sum_b V_b grad_a W_ab
+      for (std::size_t a = begin; a < end; ++a)
+        if (f.phase[a] == Phase::air) f.position[a] -= shift_scale * volume_gradient_[a];
     if (switched) // (alpha's update reads nothing that the kick writes)
       for (std::size_t a = begin; a < end; ++a)
         f.alpha[a] = switched_alpha(a, dt);

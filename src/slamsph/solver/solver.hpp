@@ -8,6 +8,7 @@
 #include "slamsph/physics/kernel.hpp"
 #include "slamsph/physics/wall_models.hpp"
 #include "slamsph/scene/scene.hpp"
+#include "slamsph/solver/fluid_pairs.hpp"
 
 #include <algorithm>
 #include <array>
@@ -54,8 +55,14 @@ struct StateFaults {
   }
 };
 
+/// The numerical scheme (physics.scheme): the paper's, or the low-dissipation one.
+enum class Scheme { yan2017, riemann };
+
 template <int Dim>
 struct SolverSettings {
+  Scheme scheme = Scheme::yan2017;
+  double air_shifting = 0.0; // C of the air's shift -C h^2 sum V grad W (riemann)
+  double wall_volume = 0.0;  // V_w of a dummy wall particle (riemann)
   double smoothing_length = 0.0;
   double alpha = 0.5;
   double epsilon = 0.08;
@@ -135,21 +142,33 @@ private:
   void evaluate_forces(double dt);
   void build_neighbours();
   void compute_pressure();
-  template <bool ApproachingOnly>
-  void compute_fluid_rates(double dt);
-  template <bool ApproachingOnly>
-  void compute_solid_reactions();
+  /// Step 2's rates and reactions with the case's scheme (fluid_rates.cpp).
+  void compute_rates(double dt);
+  /// Step 2's main pass: the fluid pairs through `pair_sum` (a, ranges, range_count,
+  /// candidate_phases) -> FluidPairSums, the solid pairs through `wall`.
+  template <bool ApproachingOnly, class Wall, class PairSum>
+  void compute_fluid_rates(double dt, const Wall& wall, const PairSum& pair_sum);
+  template <bool ApproachingOnly, class Wall>
+  void compute_solid_reactions(const Wall& wall);
+  /// The fluid pair engine's fields and particle a as it reads them.
+  FluidPairFields<Dim> pair_fields() const;
+  FluidPairParticle<Dim> pair_particle(std::size_t a) const;
+  /// The pair terms' constants by the phase of particle a.
+  std::array<FluidPairConstants, phase_count> yan2017_pair_constants(bool approaching_only) const;
+  std::array<RiemannPairConstants<double>, phase_count> riemann_pair_constants() const;
   /// The part of what the wall pair term reads of a fluid particle that is its phase's.
   struct WallPhase {
     double mass, sound_speed, background_pressure;
     double wall_nu_per_alpha; // nu_i / alpha_i = h c_i / 8, times wall_viscosity_factor
+    double impedance;         // Z = rho_0 c
   };
   std::array<WallPhase, phase_count> wall_phases() const {
     std::array<WallPhase, phase_count> phases;
     for (int p = 0; p < phase_count; ++p) {
       const PhaseConstants& phase = scene_.phases[p];
       phases[p] = {phase.particle_mass, phase.sound_speed, phase.background_pressure,
-                   wall_viscosity_factor(p) * phase_nu_per_alpha(p)};
+                   wall_viscosity_factor(p) * phase_nu_per_alpha(p),
+                   phase.rest_density * phase.sound_speed};
     }
     return phases;
   }
@@ -163,11 +182,17 @@ private:
             phase.mass,
             phase.sound_speed,
             alpha_of(a) * phase.wall_nu_per_alpha,
-            phase.background_pressure};
+            phase.background_pressure,
+            f.pressure[a],
+            phase.impedance};
   }
   WallPairSolid<Dim> wall_pair_solid(std::size_t k) const {
     const auto& s = scene_.solids;
-    return {s.velocity(k), s.mass(k), s.density(k)};
+    const std::int32_t body = s.body[k];
+    // the body's acceleration of its last step; the tank and the gate do not move
+    const Vec<Dim> acceleration =
+        body >= 0 ? scene_.bodies[static_cast<std::size_t>(body)].acceleration : Vec<Dim>{};
+    return {s.velocity(k), s.mass(k), s.density(k), acceleration};
   }
   void compute_body_accelerations();
   StateFault state_fault(std::size_t a) const;
@@ -222,7 +247,9 @@ private:
   // the solids' vectors are reordered through fields that the force pass overwrites:
   // reorder_for_force_pass)
   std::vector<double> solid_scalar_scratch_;
-  MonaghanKajtarWall<Dim> wall_; // the fluid-solid pair term and its reaction
+  MonaghanKajtarWall<Dim> wall_;          // yan2017's fluid-solid pair term and its reaction
+  RiemannWall<Dim> riemann_wall_;         // riemann's
+  std::vector<Vec<Dim>> volume_gradient_; // sum_b V_b grad_a W_ab per fluid particle (riemann)
   // Set with the pressure, for the fluid pair engine:
   std::vector<double> inverse_density_; // 1/rho^{n+1/2}, per fluid particle
   std::vector<double> nu_; // nu = alpha h c / 8 of the particle (only with the viscosity switch)

@@ -11,13 +11,12 @@ namespace slamsph {
 // (method.md §1.6-1.8), f_ak the acceleration that the fluid side adds, so that each pair is
 // exactly equal and opposite.
 template <int Dim>
-template <bool ApproachingOnly>
-void Solver<Dim>::compute_solid_reactions() {
+template <bool ApproachingOnly, class Wall>
+void Solver<Dim>::compute_solid_reactions(const Wall& wall) {
   const auto& f = scene_.fluid;
   auto& s = scene_.solids;
   const double h = settings_.smoothing_length;
   const double support_squared = 4.0 * h * h;
-  const auto& wall = wall_;
   const std::array<WallPhase, phase_count> wall_phase = wall_phases();
 
   // Cell by cell, as in compute_fluid_rates: the fluid ranges of a cell serve all its solids.
@@ -81,8 +80,9 @@ void Solver<Dim>::compute_body_accelerations() {
         body.held ? Vec<Dim>{} : body.acceleration_from(body.fluid_force, settings_.gravity);
 }
 
-template void Solver<2>::compute_solid_reactions<false>();
-template void Solver<2>::compute_solid_reactions<true>();
+template void Solver<2>::compute_solid_reactions<false>(const MonaghanKajtarWall<2>&);
+template void Solver<2>::compute_solid_reactions<true>(const MonaghanKajtarWall<2>&);
+template void Solver<2>::compute_solid_reactions<false>(const RiemannWall<2>&);
 template void Solver<2>::compute_body_accelerations();
 
 } // namespace slamsph

@@ -1,0 +1,97 @@
+// Fluid-fluid pair terms of the low-dissipation scheme ("riemann": docs/method.md part 5, after
+// ../shared/spec/riemann-scheme.md R2-R3): the pair's pressure and normal velocity from the
+// linearised (acoustic) Riemann problem between a and b, with the dissipation of Zhang, Hu &
+// Adams (2017) limited to compression, and no artificial viscosity. Written once for any lane
+// type, like physics/fluid_terms.hpp.
+#pragma once
+
+#include "slamsph/core/lane_math.hpp"
+
+namespace slamsph {
+
+/// The constants of the Riemann pair terms by a's phase ("own") and the other phase.
+template <typename T>
+struct RiemannPairConstants {
+  T own_mass, other_mass;
+  T own_impedance, other_impedance; // Z = rho_0 c of the phase
+  // 3 / c~ of a like and of an unlike pair, c~ = (Z_a + Z_b) / (rho0_a + rho0_b): the sound
+  // speed of the pair, the density-weighted mean of c_a and c_b (c of the phase for like phases)
+  T like_limiter_scale, unlike_limiter_scale;
+  T r_min; // floor of r where the normal velocity divides by it
+};
+
+/// What the Riemann terms read of one particle of a pair: rho, 1/rho and P.
+template <typename T>
+struct RiemannPairState {
+  T density, inverse_density, pressure;
+};
+
+/// One pair's terms for a: d rho_a/dt += density_rate, dv_a/dt -= force_factor x_ab, and
+/// sum_b V_b grad_a W_ab += volume_gradient_factor x_ab (the particle-shifting sum, R5).
+template <typename T>
+struct RiemannPairRates {
+  T density_rate;
+  T force_factor;
+  T volume_gradient_factor;
+};
+
+/// The interface pressure of the acoustic Riemann problem, p_bar = (Z_b p_a + Z_a p_b)/(Z_a + Z_b)
+/// (the mean of p_a and p_b for like phases).
+template <typename T>
+SLAMSPH_LANE_FUNCTION T interface_pressure(T pressure_a, T pressure_b, T impedance_a,
+                                           T impedance_b) {
+  return (impedance_b * pressure_a + impedance_a * pressure_b) / (impedance_a + impedance_b);
+}
+
+/// The low-dissipation limiter (Zhang, Hu & Adams 2017): beta = min(3 max(w, 0) / c~, 1), zero
+/// where the pair separates (w <= 0), given 3 / c~.
+template <typename T>
+SLAMSPH_LANE_FUNCTION T dissipation_limiter(T approach_speed, T limiter_scale) {
+  return minimum(limiter_scale * maximum(approach_speed, T(0.0)), T(1.0));
+}
+
+/// p* = p_bar + 1/2 Z~ beta w, Z~ = 2 Z_a Z_b / (Z_a + Z_b), w = -(v_a - v_b) . e the approach
+/// speed: the dissipation raises the pair's pressure where the particles approach.
+template <typename T>
+SLAMSPH_LANE_FUNCTION T riemann_pressure(T interface_pressure_ab, T impedance_a, T impedance_b,
+                                         T limiter, T approach_speed) {
+  const T pair_impedance = T(2.0) * impedance_a * impedance_b / (impedance_a + impedance_b);
+  return interface_pressure_ab + T(0.5) * pair_impedance * limiter * approach_speed;
+}
+
+/// (u_a - u*) r, u* = (Z_a u_a + Z_b u_b)/(Z_a + Z_b) + (p_b - p_a)/(Z_a + Z_b) the contact's
+/// normal velocity (u = v . e, e = x_ab / r): [Z_b v_ab . x_ab + (p_a - p_b) r] / (Z_a + Z_b).
+template <typename T>
+SLAMSPH_LANE_FUNCTION T contact_velocity_jump_times_r(T v_dot_x, T r, T pressure_a, T pressure_b,
+                                                      T impedance_a, T impedance_b) {
+  return (impedance_b * v_dot_x + (pressure_a - pressure_b) * r) / (impedance_a + impedance_b);
+}
+
+/// The pair a-b (R2-R3), given r = |x_ab|, grad_a W_ab = grad_factor x_ab and v_ab . x_ab;
+/// like_phase: b is of a's phase.
+///   momentum:   dv_a/dt = -sum_b m_b 2 p*_ab / (rho_a rho_b) grad_a W_ab
+///   continuity: d rho_a/dt = 2 rho_a sum_b V_b (v_a - v*_ab) . grad_a W_ab, V_b = m_b / rho_b
+template <typename T, typename Mask>
+SLAMSPH_LANE_FUNCTION RiemannPairRates<T>
+riemann_fluid_pair(const RiemannPairConstants<T>& k, const RiemannPairState<T>& a,
+                   const RiemannPairState<T>& b, Mask like_phase, T r, T grad_factor, T v_dot_x) {
+  const T mass_b = select(like_phase, k.own_mass, k.other_mass);
+  const T impedance_b = select(like_phase, k.own_impedance, k.other_impedance);
+  const T limiter_scale = select(like_phase, k.like_limiter_scale, k.unlike_limiter_scale);
+  const T approach_speed = -v_dot_x / maximum(r, k.r_min);
+  const T limiter = dissipation_limiter(approach_speed, limiter_scale);
+  const T pressure_star =
+      riemann_pressure(interface_pressure(a.pressure, b.pressure, k.own_impedance, impedance_b),
+                       k.own_impedance, impedance_b, limiter, approach_speed);
+  const T volume_b = mass_b * b.inverse_density;
+  RiemannPairRates<T> rates;
+  rates.force_factor =
+      T(2.0) * mass_b * pressure_star * a.inverse_density * b.inverse_density * grad_factor;
+  rates.density_rate = T(2.0) * a.density * volume_b * grad_factor *
+                       contact_velocity_jump_times_r(v_dot_x, r, a.pressure, b.pressure,
+                                                     k.own_impedance, impedance_b);
+  rates.volume_gradient_factor = volume_b * grad_factor;
+  return rates;
+}
+
+} // namespace slamsph
