@@ -10,6 +10,10 @@ with slamsph, compares with its published or analytical reference, and writes a 
                                                  documented expectation
   --only NAME[,NAME]   run only these cases      --jobs N   parallel runs (default 1)
   --threads T          OpenMP threads per run (default: cores // jobs, as slamsph sweep)
+  --scheme riemann     every run with physics.scheme = riemann (docs/method.md part 5): the
+                       runs and the report go to build/validation-{quick,full}-riemann/, and
+                       the quick set's documented failures (the yan2017 scheme's) are not
+                       checked
 
 The script only runs slamsph and reads its timeseries.csv / summary.json: it computes no physics
 except the references themselves (analytical formulas, tabulated data, the squeeze-film ODE).
@@ -622,7 +626,9 @@ def run_one(case_file, sets, out, threads):
     start = time.time()
     proc = subprocess.run(cmd, capture_output=True, text=True)
     outcome = (proc.returncode, proc.stderr[-2000:], time.time() - start)
-    # kept with the run, so that --no-run can rebuild the page with the same facts
+    # kept with the run, so that --no-run can rebuild the page with the same facts (the folder
+    # is made here too: a run refused for its input makes none)
+    out.mkdir(parents=True, exist_ok=True)
     (out / "outcome.json").write_text(json.dumps(
         {"exit": outcome[0], "stderr_tail": outcome[1], "wall_seconds": outcome[2]}))
     return outcome
@@ -636,6 +642,8 @@ def main():
     parser.add_argument("--threads", type=int, default=0,
                         help="OpenMP threads per run (default: cores // jobs)")
     parser.add_argument("--no-run", action="store_true", help="re-evaluate the existing runs")
+    parser.add_argument("--scheme", choices=["yan2017", "riemann"], default="yan2017",
+                        help="physics.scheme of every run (default: each case file's)")
     parser.add_argument("--squeeze-dp", type=float, default=SqueezeFloor.dp,
                         help="resolution of the squeeze-film case (default: the issue's 0.0033)")
     args = parser.parse_args()
@@ -643,14 +651,17 @@ def main():
     SqueezeFloor.dp = args.squeeze_dp
     only = set(filter(None, args.only.split(",")))
     cases = [c for c in CASES if (not only or c.name in only) and not (quick and c.full_only)]
-    base = ROOT / "build" / ("validation-quick" if quick else "validation-full")
+    riemann = args.scheme == "riemann"
+    base = ROOT / "build" / (("validation-quick" if quick else "validation-full")
+                             + ("-riemann" if riemann else ""))
     base.mkdir(parents=True, exist_ok=True)
-    plots = base if quick else ROOT / "docs" / "validation"
+    plots = base if quick or riemann else ROOT / "docs" / "validation"
     plots.mkdir(parents=True, exist_ok=True)
 
     jobs = []
     for case in cases:
         for label, (case_file, sets) in case.runs(quick).items():
+            sets = list(sets) + (["physics.scheme=riemann"] if riemann else [])
             jobs.append((case, label, case_file, sets, base / (case.name + (f"_{label}" if label else ""))))
     outcomes = {}
     if args.no_run:
@@ -701,7 +712,7 @@ def main():
             metrics, fig = case.evaluate(results, quick, plots)
         passed = all(m.passed is not False for m in metrics)  # None: a reported figure
         status = "PASS" if passed else "FAIL"
-        if quick:
+        if quick and not riemann:
             for m in metrics:
                 if m.passed is None:
                     continue
@@ -738,7 +749,7 @@ def main():
             png = plots / f"{case.name}.png"
             fig.savefig(png, dpi=90)
             plt.close(fig)
-            rel = png.relative_to(ROOT / "docs") if not quick else png.name
+            rel = png.relative_to(ROOT / "docs") if not (quick or riemann) else png.name
             lines += [f"![{case.name}]({rel})", ""]
     options = ROOT / "docs" / "validation" / "air_options.md"
     if not quick and not only and options.exists():
@@ -748,7 +759,7 @@ def main():
                   "(docs/method.md §2 C15, C18, C21, C22).", "", options.read_text().strip(), ""]
     table = ["| case | result |", "| --- | --- |"] + [f"| {c.title} | {s} |" for c, s in summary_rows]
     lines[3:3] = table + [""]
-    report = base / "report.md" if quick else ROOT / "docs" / "validation.md"
+    report = base / "report.md" if quick or riemann else ROOT / "docs" / "validation.md"
     report.write_text("\n".join(lines) + "\n")
     print(f"report: {report}")
     for c, s in summary_rows:

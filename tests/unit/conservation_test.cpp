@@ -43,24 +43,6 @@ Vec2 momentum(const Scene<2>& scene) {
   return p;
 }
 
-// Water, air, tank and a plate 5 mm above the water, all within each other's reach.
-Case plate_near_water() {
-  return test::make_case(R"(
-[tank]
-width = 0.4
-lid_height = 0.1
-[water]
-depth = 0.1
-[plate]
-width = 0.2
-mass = 27.7
-drop_height = 0.005
-[physics]
-water_sound_speed = 14.0
-)",
-                         {"resolution.dp=0.01"});
-}
-
 // Every fluid velocity component drawn uniformly from [-1, 1] m/s.
 Scene<2> with_random_fluid_velocities(Scene<2> scene, unsigned seed) {
   std::mt19937 rng(seed);
@@ -76,7 +58,7 @@ struct ReleasedPlate {
   SolverSettings<2> settings;
 };
 ReleasedPlate released_plate_near_water(unsigned seed) {
-  const Case c = plate_near_water();
+  const Case c = test::plate_near_water();
   ReleasedPlate released{with_random_fluid_velocities(build_scene(c), seed), solver_settings(c)};
   released.scene.bodies[0].velocity = {0.0, -1.0};
   released.settings.start_time = 0.0; // released: the plate moves
@@ -147,7 +129,7 @@ TEST_P(PhaseSlip, RemovesOnlyThatPhasesBoundaryViscosity) {
   // boundary viscosity (their acceleration changes), the other phase keeps its own (unchanged to
   // the bit).
   const Phase slipping = GetParam();
-  const Case c = plate_near_water();
+  const Case c = test::plate_near_water();
   std::vector<std::vector<Vec2>> accelerations;
   std::vector<Phase> phases;
   for (const bool wall_viscosity : {true, false}) {

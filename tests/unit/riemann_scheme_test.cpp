@@ -46,7 +46,7 @@ TEST(RiemannTerms, FullDissipationGivesTheExactAcousticStarState) {
     EXPECT_NEAR(p_star, star.pressure, 1e-12 * std::abs(star.pressure));
     // (u_a - u*) r, at r = 0.01 and v_ab . x_ab = (u_a - u_b) r
     const double r = 0.01;
-    const double jump = contact_velocity_jump_times_r((u_a - u_b) * r, r, p_a, p_b, z_a, z_b);
+    const double jump = contact_velocity_jump_times_r((u_a - u_b) * r, r, p_a - p_b, z_a, z_b);
     EXPECT_NEAR(jump, (u_a - star.velocity) * r, 1e-12 * std::abs(u_a * r));
   }
 }
@@ -77,7 +77,7 @@ TEST(RiemannTerms, PairTermsAreTheSchemesEquations) {
     const double m_b = like ? k.own_mass : k.other_mass;
     const double r = 0.012, grad_factor = -3.0e5, v_dot_x = -0.7 * r; // u_a - u_b = -0.7 m/s
     const RiemannPairRates<double> rates =
-        riemann_fluid_pair(k, a, b, like, r, grad_factor, v_dot_x);
+        riemann_fluid_pair(k, a, b, like, r, grad_factor, v_dot_x, 0.0);
     const double w = 0.7;
     const double beta = std::min(3.0 * w / (like ? 14.0 : 20.0), 1.0);
     const double p_star =
@@ -96,6 +96,19 @@ TEST(RiemannTerms, PairTermsAreTheSchemesEquations) {
   }
 }
 
+TEST(RiemannTerms, PressureJumpIsZeroInStillFluidOfEitherPhase) {
+  // p_b = p_a + rho g (y_a - y_b) for b below a: no jump, so no pressure diffusion in still
+  // water or air; a pressure above the hydrostatic one gives its difference
+  const double g = 9.81, dy = 0.012;
+  const double gravity_dot_x = -g * dy; // g = (0, -g), x_ab = (0, dy)
+  for (const double rho : {1000.0, 1.29}) {
+    const double p_a = 500.0, p_b = p_a + rho * g * dy;
+    EXPECT_NEAR(well_balanced_pressure_jump(p_a, p_b, rho, rho, gravity_dot_x), 0.0, 1e-12 * p_b);
+    EXPECT_NEAR(well_balanced_pressure_jump(p_a + 40.0, p_b, rho, rho, gravity_dot_x), 40.0,
+                1e-12 * p_b);
+  }
+}
+
 TEST(RiemannWall, PressureIsHydrostaticBelowStillWaterAndFollowsTheWallsAcceleration) {
   const WendlandC2<2> kernel(0.015);
   const Vec2 gravity{0.0, -9.81};
@@ -106,8 +119,8 @@ TEST(RiemannWall, PressureIsHydrostaticBelowStillWaterAndFollowsTheWallsAccelera
   WallPairSolid<2> below;
   const Vec2 x_ak{0.002, 0.015}; // a lies 15 mm above the wall particle
   EXPECT_NEAR(wall.wall_pressure(a, below, x_ak), 800.0 + 1000.0 * 9.81 * 0.015, 1e-9);
-  // a wall particle above a: the extrapolation would lower the pressure, and is cut at zero
-  EXPECT_EQ(wall.wall_pressure(a, below, -1.0 * x_ak), 800.0);
+  // a wall particle above a: the hydrostatic pressure there is lower (docs/method.md R4b)
+  EXPECT_NEAR(wall.wall_pressure(a, below, -1.0 * x_ak), 800.0 - 1000.0 * 9.81 * 0.015, 1e-9);
   // the wall accelerating upward at 500 m/s^2 presses on the water above it
   WallPairSolid<2> accelerating;
   accelerating.acceleration = {0.0, 500.0};
@@ -119,21 +132,7 @@ TEST(RiemannScheme, FreeBodyInWaterAndAirKeepsMomentumToRoundOff) {
   // Water, air, tank and a released plate with random fluid velocities, the riemann scheme: the
   // fluid's momentum rate from the walls is minus the sum of the reactions on the solid
   // particles, pair by pair.
-  const Case c = test::make_case(R"(
-[tank]
-width = 0.4
-lid_height = 0.1
-[water]
-depth = 0.1
-[plate]
-width = 0.2
-mass = 27.7
-drop_height = 0.01
-[physics]
-scheme = "riemann"
-water_sound_speed = 14.0
-)",
-                                 {"resolution.dp=0.01"});
+  const Case c = test::plate_near_water({"physics.scheme=riemann"});
   Scene<2> scene = build_scene(c);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);

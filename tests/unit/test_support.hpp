@@ -15,6 +15,27 @@ inline Case make_case(const std::string& text, const std::vector<std::string>& o
   return load_case_from_string(text, "test.toml", overrides);
 }
 
+/// Water, air, tank and a plate 5 mm above the water, all within each other's reach (dp 0.01);
+/// `overrides` after the resolution.
+inline Case plate_near_water(const std::vector<std::string>& overrides = {}) {
+  std::vector<std::string> all{"resolution.dp=0.01"};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return make_case(R"(
+[tank]
+width = 0.4
+lid_height = 0.1
+[water]
+depth = 0.1
+[plate]
+width = 0.2
+mass = 27.7
+drop_height = 0.005
+[physics]
+water_sound_speed = 14.0
+)",
+                   all);
+}
+
 /// The fluid's momentum rate from the solids, sum_a m_a (dv_a/dt - g), plus the solids' reactions:
 /// zero to round-off when every fluid-solid pair force has its exact reaction. `scale` is
 /// sum_a m_a |dv_a/dt - g|, the size the residual is measured against.

@@ -394,7 +394,9 @@ void resolve_and_validate(Case& c) {
     }
     v.positive("plate.mass", c.plate_mass);
     v.non_negative("plate.drop_height", c.plate_drop_height);
-    if (c.plate_thickness < c.boundary_spacing())
+    // (riemann: the plate's surface lies dp/2 outside its particles, so one row is a plate dp
+    // thick)
+    if (c.scheme != "riemann" && c.plate_thickness < c.boundary_spacing())
       v.fail("plate.thickness",
              fmt::format("must be at least one boundary spacing ({:.6g} m), got {}",
                          c.boundary_spacing(), c.plate_thickness));

@@ -59,22 +59,34 @@ SLAMSPH_LANE_FUNCTION T riemann_pressure(T interface_pressure_ab, T impedance_a,
   return interface_pressure_ab + T(0.5) * pair_impedance * limiter * approach_speed;
 }
 
-/// (u_a - u*) r, u* = (Z_a u_a + Z_b u_b)/(Z_a + Z_b) + (p_b - p_a)/(Z_a + Z_b) the contact's
-/// normal velocity (u = v . e, e = x_ab / r): [Z_b v_ab . x_ab + (p_a - p_b) r] / (Z_a + Z_b).
+/// (u_a - u*) r, u* = (Z_a u_a + Z_b u_b)/(Z_a + Z_b) - [p]/(Z_a + Z_b) the contact's normal
+/// velocity (u = v . e, e = x_ab / r), [p] the pressure jump p_a - p_b across the contact:
+/// [Z_b v_ab . x_ab + [p] r] / (Z_a + Z_b).
 template <typename T>
-SLAMSPH_LANE_FUNCTION T contact_velocity_jump_times_r(T v_dot_x, T r, T pressure_a, T pressure_b,
+SLAMSPH_LANE_FUNCTION T contact_velocity_jump_times_r(T v_dot_x, T r, T pressure_jump,
                                                       T impedance_a, T impedance_b) {
-  return (impedance_b * v_dot_x + (pressure_a - pressure_b) * r) / (impedance_a + impedance_b);
+  return (impedance_b * v_dot_x + pressure_jump * r) / (impedance_a + impedance_b);
 }
 
-/// The pair a-b (R2-R3), given r = |x_ab|, grad_a W_ab = grad_factor x_ab and v_ab . x_ab;
-/// like_phase: b is of a's phase.
+/// The pressure jump of the Riemann problem, each side's pressure brought to the pair's midpoint
+/// along its hydrostatic gradient rho g: [p] = (p_a - rho_a g . x_ab / 2) - (p_b + rho_b g . x_ab
+/// / 2). It is zero in still fluid of either phase, where p_a - p_b = rho g . x_ab (docs/method.md
+/// R3b).
+template <typename T>
+SLAMSPH_LANE_FUNCTION T well_balanced_pressure_jump(T pressure_a, T pressure_b, T density_a,
+                                                    T density_b, T gravity_dot_x) {
+  return (pressure_a - pressure_b) - T(0.5) * (density_a + density_b) * gravity_dot_x;
+}
+
+/// The pair a-b (R2-R3), given r = |x_ab|, grad_a W_ab = grad_factor x_ab, v_ab . x_ab and
+/// g . x_ab; like_phase: b is of a's phase.
 ///   momentum:   dv_a/dt = -sum_b m_b 2 p*_ab / (rho_a rho_b) grad_a W_ab
 ///   continuity: d rho_a/dt = 2 rho_a sum_b V_b (v_a - v*_ab) . grad_a W_ab, V_b = m_b / rho_b
 template <typename T, typename Mask>
 SLAMSPH_LANE_FUNCTION RiemannPairRates<T>
 riemann_fluid_pair(const RiemannPairConstants<T>& k, const RiemannPairState<T>& a,
-                   const RiemannPairState<T>& b, Mask like_phase, T r, T grad_factor, T v_dot_x) {
+                   const RiemannPairState<T>& b, Mask like_phase, T r, T grad_factor, T v_dot_x,
+                   T gravity_dot_x) {
   const T mass_b = select(like_phase, k.own_mass, k.other_mass);
   const T impedance_b = select(like_phase, k.own_impedance, k.other_impedance);
   const T limiter_scale = select(like_phase, k.like_limiter_scale, k.unlike_limiter_scale);
@@ -87,9 +99,12 @@ riemann_fluid_pair(const RiemannPairConstants<T>& k, const RiemannPairState<T>& 
   RiemannPairRates<T> rates;
   rates.force_factor =
       T(2.0) * mass_b * pressure_star * a.inverse_density * b.inverse_density * grad_factor;
-  rates.density_rate = T(2.0) * a.density * volume_b * grad_factor *
-                       contact_velocity_jump_times_r(v_dot_x, r, a.pressure, b.pressure,
-                                                     k.own_impedance, impedance_b);
+  rates.density_rate =
+      T(2.0) * a.density * volume_b * grad_factor *
+      contact_velocity_jump_times_r(
+          v_dot_x, r,
+          well_balanced_pressure_jump(a.pressure, b.pressure, a.density, b.density, gravity_dot_x),
+          k.own_impedance, impedance_b);
   rates.volume_gradient_factor = volume_b * grad_factor;
   return rates;
 }

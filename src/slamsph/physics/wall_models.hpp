@@ -70,16 +70,6 @@ public:
                                              k.mass, x_ak, v_ak, r);
   }
 
-  /// The force of the pair on k: -m_a times the acceleration that k gives a.
-  template <bool ApproachingOnly>
-  [[gnu::always_inline]] Vec<Dim> solid_reaction(const WallPairFluid<Dim>& a,
-                                                 const WallPairSolid<Dim>& k, const Vec<Dim>& x_ak,
-                                                 double r) const {
-    WallRates<Dim> rates;
-    add_fluid_rates<ApproachingOnly>(rates, a, k, x_ak, r);
-    return -(a.mass * rates.acceleration);
-  }
-
 private:
   BoundaryTermConstants constants_;
   WendlandC2<Dim> kernel_;
@@ -88,7 +78,8 @@ private:
 
 /// The low-dissipation scheme's wall (docs/method.md part 5, spec R4): dummy particles of volume
 /// V_w = dp^Dim that carry a pressure extrapolated per pair from the fluid particle's own state,
-///   p_w = p_a + rho_a max(0, (g - a_w) . (x_w - x_a))          (Adami, Hu & Adams 2012, per pair)
+///   p_w = p_a + rho_a (g - a_w) . (x_w - x_a)                  (Adami, Hu & Adams 2012, per pair)
+/// (without the spec's cut at zero for walls above a: docs/method.md R4b)
 /// and, in continuity, the wall's velocity mirrored about its own, v_w* = 2 v_w - v_a along e.
 /// The pair is a like-phase Riemann pair (physics/riemann_terms.hpp) of a and that wall state.
 template <int Dim>
@@ -101,7 +92,7 @@ public:
   /// The pressure of wall particle k for fluid particle a, at x_ak = x_a - x_k.
   double wall_pressure(const WallPairFluid<Dim>& a, const WallPairSolid<Dim>& k,
                        const Vec<Dim>& x_ak) const {
-    return a.pressure + a.density * std::max(0.0, -dot(gravity_ - k.acceleration, x_ak));
+    return a.pressure - a.density * dot(gravity_ - k.acceleration, x_ak);
   }
 
   template <bool ApproachingOnly>
@@ -118,19 +109,10 @@ public:
         0.5 * (a.pressure + pressure_w) + 0.5 * a.impedance * limiter * approach_speed;
     // dv_a/dt -= V_w 2 p* / rho_a grad_a W_aw  (m_w / (rho_a rho_w) = V_w / rho_a)
     rates.acceleration -= (2.0 * wall_volume_ * pressure_star / a.density * grad_factor) * x_ak;
-    // d rho_a/dt += 2 rho_a V_w (u_a - u*) F r, u* = u_w + (p_w - p_a) / (2 Z_a)
-    rates.density_rate += 2.0 * a.density * wall_volume_ * grad_factor *
-                          (v_dot_x - (pressure_w - a.pressure) * r / (2.0 * a.impedance));
+    // d rho_a/dt += 2 rho_a V_w (u_a - u*) F r, u* = u_w: the well-balanced pressure jump
+    // (riemann_terms.hpp) of a and its hydrostatic wall state is zero (docs/method.md R3b, R4c)
+    rates.density_rate += 2.0 * a.density * wall_volume_ * grad_factor * v_dot_x;
     rates.volume_gradient += (wall_volume_ * grad_factor) * x_ak;
-  }
-
-  template <bool ApproachingOnly>
-  [[gnu::always_inline]] Vec<Dim> solid_reaction(const WallPairFluid<Dim>& a,
-                                                 const WallPairSolid<Dim>& k, const Vec<Dim>& x_ak,
-                                                 double r) const {
-    WallRates<Dim> rates;
-    add_fluid_rates<ApproachingOnly>(rates, a, k, x_ak, r);
-    return -(a.mass * rates.acceleration);
   }
 
 private:
@@ -139,5 +121,16 @@ private:
   Vec<Dim> gravity_;
   double r_min_;
 };
+
+/// The force of the pair on solid particle k, for any wall model: -m_a times the acceleration that
+/// k gives a, so that action equals reaction.
+template <bool ApproachingOnly, class Wall, int Dim>
+[[gnu::always_inline]] inline Vec<Dim> solid_reaction(const Wall& wall, const WallPairFluid<Dim>& a,
+                                                      const WallPairSolid<Dim>& k,
+                                                      const Vec<Dim>& x_ak, double r) {
+  WallRates<Dim> rates;
+  wall.template add_fluid_rates<ApproachingOnly>(rates, a, k, x_ak, r);
+  return -(a.mass * rates.acceleration);
+}
 
 } // namespace slamsph

@@ -131,18 +131,20 @@ FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
 
 FluidPairSums<2> sum_riemann_pairs(PairBuild build, const FluidPairFields<2>& fields,
                                    const RiemannPairConstants<double>& constants,
-                                   const WendlandC2<2>& kernel,
+                                   const Vec<2>& gravity, const WendlandC2<2>& kernel,
                                    const FluidPairParticle<2>& particle,
                                    const CandidateRange* ranges, int range_count) {
   switch (build) {
 #if defined(SLAMSPH_PAIR_BUILDS_X86)
   case PairBuild::avx512:
-    return avx512::riemann_gather(fields, constants, kernel, particle, ranges, range_count);
+    return avx512::riemann_gather(fields, constants, gravity, kernel, particle, ranges,
+                                  range_count);
   case PairBuild::avx2:
-    return avx2::riemann_gather(fields, constants, kernel, particle, ranges, range_count);
+    return avx2::riemann_gather(fields, constants, gravity, kernel, particle, ranges, range_count);
 #endif
   case PairBuild::baseline:
-    return baseline::riemann_gather(fields, constants, kernel, particle, ranges, range_count);
+    return baseline::riemann_gather(fields, constants, gravity, kernel, particle, ranges,
+                                    range_count);
   default:
     throw std::logic_error("sum_riemann_pairs: a build this binary does not have");
   }
@@ -150,11 +152,11 @@ FluidPairSums<2> sum_riemann_pairs(PairBuild build, const FluidPairFields<2>& fi
 
 FluidPairSums<2> sum_riemann_pairs(const FluidPairFields<2>& fields,
                                    const RiemannPairConstants<double>& constants,
-                                   const WendlandC2<2>& kernel,
+                                   const Vec<2>& gravity, const WendlandC2<2>& kernel,
                                    const FluidPairParticle<2>& particle,
                                    const CandidateRange* ranges, int range_count) {
-  return sum_riemann_pairs(pair_build_in_use(), fields, constants, kernel, particle, ranges,
-                           range_count);
+  return sum_riemann_pairs(pair_build_in_use(), fields, constants, gravity, kernel, particle,
+                           ranges, range_count);
 }
 
 } // namespace slamsph

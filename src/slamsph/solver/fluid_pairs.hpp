@@ -97,12 +97,12 @@ FluidPairSums<2> sum_fluid_pairs(PairBuild build, const FluidPairFields<2>& fiel
 /// candidates in `ranges`, with the build in use or a given one. (fields.nu is not read.)
 FluidPairSums<2> sum_riemann_pairs(const FluidPairFields<2>& fields,
                                    const RiemannPairConstants<double>& constants,
-                                   const WendlandC2<2>& kernel,
+                                   const Vec<2>& gravity, const WendlandC2<2>& kernel,
                                    const FluidPairParticle<2>& particle,
                                    const CandidateRange* ranges, int range_count);
 FluidPairSums<2> sum_riemann_pairs(PairBuild build, const FluidPairFields<2>& fields,
                                    const RiemannPairConstants<double>& constants,
-                                   const WendlandC2<2>& kernel,
+                                   const Vec<2>& gravity, const WendlandC2<2>& kernel,
                                    const FluidPairParticle<2>& particle,
                                    const CandidateRange* ranges, int range_count);
 

@@ -119,6 +119,42 @@ for_each_candidate_lane(const Vec<Dim>* position, std::size_t n, const Vec<Dim>&
   }
 }
 
+// The geometry of a pair as the compiled lane loop forms it: x_ab in double, r = |x_ab| from
+// (+0 + x^2) + y^2, grad_a W_ab = grad_factor x_ab (zero outside the support, and x_ab = 0 for
+// b = a; in_range 0 zeroes a padding lane), and v_ab . x_ab summed from +0.
+template <int Dim>
+struct PairGeometry {
+  std::array<double, Dim> x_ab;
+  double r, grad_factor, v_dot_x;
+};
+template <int Dim>
+[[gnu::always_inline]] inline PairGeometry<Dim>
+pair_geometry(const WendlandC2<Dim>& kernel, const Vec<Dim>& x_a, const Vec<Dim>& v_a,
+              const Vec<Dim>& x_b, const Vec<Dim>& v_b, double in_range) {
+  PairGeometry<Dim> g;
+  for (int d = 0; d < Dim; ++d)
+    g.x_ab[d] = x_a[d] - x_b[d];
+  double r_squared = 0.0;
+  for (int d = 0; d < Dim; ++d)
+    r_squared += g.x_ab[d] * g.x_ab[d];
+  g.r = std::sqrt(r_squared);
+  g.grad_factor = in_range * kernel.gradient_factor_unchecked(g.r);
+  g.v_dot_x = 0.0;
+  for (int d = 0; d < Dim; ++d)
+    g.v_dot_x += (v_a[d] - v_b[d]) * g.x_ab[d];
+  return g;
+}
+
+// g . x_ab, summed from +0.
+template <int Dim>
+[[gnu::always_inline]] inline double gravity_dot_x(const Vec<Dim>& gravity,
+                                                   const std::array<double, Dim>& x_ab) {
+  double sum = 0.0;
+  for (int d = 0; d < Dim; ++d)
+    sum += gravity[d] * x_ab[d];
+  return sum;
+}
+
 // The lanes' partial sums in lane order.
 template <int Dim>
 [[gnu::always_inline]] inline Vec<Dim>
@@ -170,24 +206,14 @@ fluid_pair_sum_of(const FluidPairFields<Dim>& fields, const FluidPairConstants& 
   // One candidate b in one lane; in_range is 1, or 0 for a lane that only pads a group.
   const auto add_pair = [&](int lane, std::size_t b, double in_range)
       __attribute__((always_inline)) {
-    std::array<double, Dim> x_ab;
-    for (int d = 0; d < Dim; ++d)
-      x_ab[d] = x_a[d] - position[b][d];
-    double r_squared = 0.0;
-    for (int d = 0; d < Dim; ++d)
-      r_squared += x_ab[d] * x_ab[d];
-    const double r = std::sqrt(r_squared);
-    // grad_a W_ab = grad_factor x_ab: zero outside the support, and x_ab = 0 for b = a
-    const double grad_factor = in_range * kernel.gradient_factor_unchecked(r);
-    double v_dot_x = 0.0;
-    for (int d = 0; d < Dim; ++d)
-      v_dot_x += (v_a[d] - velocity[b][d]) * x_ab[d];
+    const PairGeometry<Dim> g = pair_geometry(kernel, x_a, v_a, position[b], velocity[b], in_range);
+    const std::array<double, Dim>& x_ab = g.x_ab;
     const bool like_phase = OwnPhaseOnly || phase_index[b] == phase_a;
     // (without the viscosity switch nu is the phase's: a select, as for the mass)
     const double nu_b = NuPerParticle ? nu[b] : (like_phase ? own_nu : other_nu);
     const FluidPairState<double> state_b{density[b], inverse_density[b], pressure[b], nu_b};
     const FluidPairRates<double> rates = yan2017_fluid_pair<ApproachingOnly, OwnPhaseOnly>(
-        terms, state_a, state_b, like_phase, r, grad_factor, v_dot_x);
+        terms, state_a, state_b, like_phase, g.r, g.grad_factor, g.v_dot_x);
     density_rate_lanes[lane] += rates.density_rate;
     for (int d = 0; d < Dim; ++d)
       acceleration_lanes[d][lane] -= rates.force_factor * x_ab[d];
@@ -204,8 +230,9 @@ fluid_pair_sum_of(const FluidPairFields<Dim>& fields, const FluidPairConstants& 
 template <int Dim>
 [[gnu::always_inline]] inline FluidPairSums<Dim>
 riemann_pair_sum_of(const FluidPairFields<Dim>& fields, const RiemannPairConstants<double>& terms,
-                    const WendlandC2<Dim>& kernel, const FluidPairParticle<Dim>& particle,
-                    const CandidateRange* ranges, int range_count) {
+                    const Vec<Dim>& gravity, const WendlandC2<Dim>& kernel,
+                    const FluidPairParticle<Dim>& particle, const CandidateRange* ranges,
+                    int range_count) {
   const Vec<Dim>* position = fields.position;
   const Vec<Dim>* velocity = fields.velocity;
   const double* density = fields.density;
@@ -222,21 +249,13 @@ riemann_pair_sum_of(const FluidPairFields<Dim>& fields, const RiemannPairConstan
   std::array<double, pair_lanes> density_rate_lanes{};
   const auto add_pair = [&](int lane, std::size_t b, double in_range)
       __attribute__((always_inline)) {
-    std::array<double, Dim> x_ab;
-    for (int d = 0; d < Dim; ++d)
-      x_ab[d] = x_a[d] - position[b][d];
-    double r_squared = 0.0;
-    for (int d = 0; d < Dim; ++d)
-      r_squared += x_ab[d] * x_ab[d];
-    const double r = std::sqrt(r_squared);
-    const double grad_factor = in_range * kernel.gradient_factor_unchecked(r);
-    double v_dot_x = 0.0;
-    for (int d = 0; d < Dim; ++d)
-      v_dot_x += (v_a[d] - velocity[b][d]) * x_ab[d];
+    const PairGeometry<Dim> g = pair_geometry(kernel, x_a, v_a, position[b], velocity[b], in_range);
+    const std::array<double, Dim>& x_ab = g.x_ab;
     const bool like_phase = phase_index[b] == phase_a;
     const RiemannPairState<double> state_b{density[b], inverse_density[b], pressure[b]};
     const RiemannPairRates<double> rates =
-        riemann_fluid_pair(k, state_a, state_b, like_phase, r, grad_factor, v_dot_x);
+        riemann_fluid_pair(k, state_a, state_b, like_phase, g.r, g.grad_factor, g.v_dot_x,
+                           gravity_dot_x<Dim>(gravity, x_ab));
     density_rate_lanes[lane] += rates.density_rate;
     for (int d = 0; d < Dim; ++d) {
       acceleration_lanes[d][lane] -= rates.force_factor * x_ab[d];
@@ -289,7 +308,8 @@ FluidPairSums<2> gather(const FluidPairFields<2>& fields, const FluidPairConstan
 
 FluidPairSums<2> riemann_gather(const FluidPairFields<2>& fields,
                                 const RiemannPairConstants<double>& constants,
-                                const WendlandC2<2>& kernel, const FluidPairParticle<2>& particle,
-                                const CandidateRange* ranges, int range_count) {
-  return riemann_pair_sum_of<2>(fields, constants, kernel, particle, ranges, range_count);
+                                const Vec<2>& gravity, const WendlandC2<2>& kernel,
+                                const FluidPairParticle<2>& particle, const CandidateRange* ranges,
+                                int range_count) {
+  return riemann_pair_sum_of<2>(fields, constants, gravity, kernel, particle, ranges, range_count);
 }

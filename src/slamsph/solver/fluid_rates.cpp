@@ -53,7 +53,7 @@ void Solver<Dim>::compute_rates(double dt) {
     const auto riemann_pairs = [&](std::size_t a, const CandidateRange* ranges, int range_count,
                                    CandidatePhases) {
       return sum_riemann_pairs(fields, constants[static_cast<std::size_t>(scene_.fluid.phase[a])],
-                               kernel, pair_particle(a), ranges, range_count);
+                               settings_.gravity, kernel, pair_particle(a), ranges, range_count);
     };
     compute_fluid_rates<false>(dt, riemann_wall_, riemann_pairs);
     compute_solid_reactions<false>(riemann_wall_);

@@ -7,7 +7,7 @@
 
 namespace slamsph {
 
-// Reaction on every solid particle: F_k = sum_a wall.solid_reaction(a, k) = -sum_a m_a f_ak
+// Reaction on every solid particle: F_k = sum_a solid_reaction(wall, a, k) = -sum_a m_a f_ak
 // (method.md §1.6-1.8), f_ak the acceleration that the fluid side adds, so that each pair is
 // exactly equal and opposite.
 template <int Dim>
@@ -59,8 +59,8 @@ void Solver<Dim>::compute_solid_reactions(const Wall& wall) {
           const Vec<Dim> x_ak = f.position[a] - x_k;
           const double r2 = dot(x_ak, x_ak);
           if (r2 >= support_squared) continue;
-          force += wall.template solid_reaction<ApproachingOnly>(wall_pair_fluid(a, wall_phase),
-                                                                 solid_k, x_ak, std::sqrt(r2));
+          force += solid_reaction<ApproachingOnly>(wall, wall_pair_fluid(a, wall_phase), solid_k,
+                                                   x_ak, std::sqrt(r2));
         }
       s.force[k] = force;
     }
