@@ -41,12 +41,14 @@ TEST(RiemannTerms, FullDissipationGivesTheExactAcousticStarState) {
     const double u_a = -2.0, u_b = 1.5; // approach speed w = u_b - u_a = 3.5 m/s
     const AcousticStar star = exact_star(p_b, u_b, z_b, p_a, u_a, z_a);
     const double approach_speed = u_b - u_a;
-    const double p_bar = interface_pressure(p_a, p_b, z_a, z_b);
-    const double p_star = riemann_pressure(p_bar, z_a, z_b, 1.0, approach_speed);
+    const double inverse_sum = 1.0 / (z_a + z_b), pair_impedance = 2.0 * z_a * z_b * inverse_sum;
+    const double p_bar = interface_pressure(p_a, p_b, z_a, z_b, inverse_sum);
+    const double p_star = riemann_pressure(p_bar, pair_impedance, 1.0, approach_speed);
     EXPECT_NEAR(p_star, star.pressure, 1e-12 * std::abs(star.pressure));
     // (u_a - u*) r, at r = 0.01 and v_ab . x_ab = (u_a - u_b) r
     const double r = 0.01;
-    const double jump = contact_velocity_jump_times_r((u_a - u_b) * r, r, p_a - p_b, z_a, z_b);
+    const double jump =
+        contact_velocity_jump_times_r((u_a - u_b) * r, r, p_a - p_b, z_b, inverse_sum);
     EXPECT_NEAR(jump, (u_a - star.velocity) * r, 1e-12 * std::abs(u_a * r));
   }
 }
@@ -59,16 +61,27 @@ TEST(RiemannTerms, LimiterIsZeroForSeparatingPairsAndOneForFastApproach) {
   EXPECT_EQ(dissipation_limiter(14.0 / 3.0, scale), 1.0);
   EXPECT_EQ(dissipation_limiter(100.0, scale), 1.0);
   // separating: p* is the interface pressure exactly, whatever the speed
-  const double p_bar = interface_pressure(2.0e3, 1.0e3, 14.0e3, 14.0e3);
-  EXPECT_EQ(p_bar, 1.5e3);
-  EXPECT_EQ(riemann_pressure(p_bar, 14.0e3, 14.0e3, dissipation_limiter(-5.0, scale), -5.0), p_bar);
+  const double p_bar = interface_pressure(2.0e3, 1.0e3, 14.0e3, 14.0e3, 1.0 / 28.0e3);
+  EXPECT_DOUBLE_EQ(p_bar, 1.5e3);
+  EXPECT_EQ(riemann_pressure(p_bar, 14.0e3, dissipation_limiter(-5.0, scale), -5.0), p_bar);
 }
 
 TEST(RiemannTerms, PairTermsAreTheSchemesEquations) {
   // riemann_fluid_pair against the momentum and continuity equations of the scheme, evaluated
   // here from the star state: dv_a/dt = -m_b 2 p* / (rho_a rho_b) grad W, d rho_a/dt =
   // 2 rho_a V_b (u_a - u*) e . grad W.
-  RiemannPairConstants<double> k{0.1, 1.29e-4, 14.0e3, 427.0, 3.0 / 14.0, 3.0 / 20.0, 1e-5};
+  const double z_w = 14.0e3, z_a = 427.0;
+  RiemannPairConstants<double> k{0.1,
+                                 1.29e-4,
+                                 z_w,
+                                 z_a,
+                                 1.0 / (2.0 * z_w),
+                                 1.0 / (z_w + z_a),
+                                 z_w,
+                                 2.0 * z_w * z_a / (z_w + z_a),
+                                 3.0 / 14.0,
+                                 3.0 / 20.0,
+                                 1e-5};
   const RiemannPairState<double> a{1001.0, 1.0 / 1001.0, 500.0};
   for (const bool like : {true, false}) {
     const RiemannPairState<double> b = like ? RiemannPairState<double>{999.0, 1.0 / 999.0, -300.0}

@@ -14,6 +14,9 @@ template <typename T>
 struct RiemannPairConstants {
   T own_mass, other_mass;
   T own_impedance, other_impedance; // Z = rho_0 c of the phase
+  // 1 / (Z_a + Z_b) and Z~ = 2 Z_a Z_b / (Z_a + Z_b) of a like and of an unlike pair
+  T like_inverse_impedance_sum, unlike_inverse_impedance_sum;
+  T like_pair_impedance, unlike_pair_impedance;
   // 3 / c~ of a like and of an unlike pair, c~ = (Z_a + Z_b) / (rho0_a + rho0_b): the sound
   // speed of the pair, the density-weighted mean of c_a and c_b (c of the phase for like phases)
   T like_limiter_scale, unlike_limiter_scale;
@@ -36,11 +39,11 @@ struct RiemannPairRates {
 };
 
 /// The interface pressure of the acoustic Riemann problem, p_bar = (Z_b p_a + Z_a p_b)/(Z_a + Z_b)
-/// (the mean of p_a and p_b for like phases).
+/// (the mean of p_a and p_b for like phases), given 1 / (Z_a + Z_b).
 template <typename T>
-SLAMSPH_LANE_FUNCTION T interface_pressure(T pressure_a, T pressure_b, T impedance_a,
-                                           T impedance_b) {
-  return (impedance_b * pressure_a + impedance_a * pressure_b) / (impedance_a + impedance_b);
+SLAMSPH_LANE_FUNCTION T interface_pressure(T pressure_a, T pressure_b, T impedance_a, T impedance_b,
+                                           T inverse_impedance_sum) {
+  return (impedance_b * pressure_a + impedance_a * pressure_b) * inverse_impedance_sum;
 }
 
 /// The low-dissipation limiter (Zhang, Hu & Adams 2017): beta = min(3 max(w, 0) / c~, 1), zero
@@ -53,19 +56,18 @@ SLAMSPH_LANE_FUNCTION T dissipation_limiter(T approach_speed, T limiter_scale) {
 /// p* = p_bar + 1/2 Z~ beta w, Z~ = 2 Z_a Z_b / (Z_a + Z_b), w = -(v_a - v_b) . e the approach
 /// speed: the dissipation raises the pair's pressure where the particles approach.
 template <typename T>
-SLAMSPH_LANE_FUNCTION T riemann_pressure(T interface_pressure_ab, T impedance_a, T impedance_b,
-                                         T limiter, T approach_speed) {
-  const T pair_impedance = T(2.0) * impedance_a * impedance_b / (impedance_a + impedance_b);
+SLAMSPH_LANE_FUNCTION T riemann_pressure(T interface_pressure_ab, T pair_impedance, T limiter,
+                                         T approach_speed) {
   return interface_pressure_ab + T(0.5) * pair_impedance * limiter * approach_speed;
 }
 
 /// (u_a - u*) r, u* = (Z_a u_a + Z_b u_b)/(Z_a + Z_b) - [p]/(Z_a + Z_b) the contact's normal
 /// velocity (u = v . e, e = x_ab / r), [p] the pressure jump p_a - p_b across the contact:
-/// [Z_b v_ab . x_ab + [p] r] / (Z_a + Z_b).
+/// [Z_b v_ab . x_ab + [p] r] / (Z_a + Z_b), given 1 / (Z_a + Z_b).
 template <typename T>
 SLAMSPH_LANE_FUNCTION T contact_velocity_jump_times_r(T v_dot_x, T r, T pressure_jump,
-                                                      T impedance_a, T impedance_b) {
-  return (impedance_b * v_dot_x + pressure_jump * r) / (impedance_a + impedance_b);
+                                                      T impedance_b, T inverse_impedance_sum) {
+  return (impedance_b * v_dot_x + pressure_jump * r) * inverse_impedance_sum;
 }
 
 /// The pressure jump of the Riemann problem, each side's pressure brought to the pair's midpoint
@@ -90,11 +92,15 @@ riemann_fluid_pair(const RiemannPairConstants<T>& k, const RiemannPairState<T>& 
   const T mass_b = select(like_phase, k.own_mass, k.other_mass);
   const T impedance_b = select(like_phase, k.own_impedance, k.other_impedance);
   const T limiter_scale = select(like_phase, k.like_limiter_scale, k.unlike_limiter_scale);
+  const T inverse_impedance_sum =
+      select(like_phase, k.like_inverse_impedance_sum, k.unlike_inverse_impedance_sum);
+  const T pair_impedance = select(like_phase, k.like_pair_impedance, k.unlike_pair_impedance);
   const T approach_speed = -v_dot_x / maximum(r, k.r_min);
   const T limiter = dissipation_limiter(approach_speed, limiter_scale);
   const T pressure_star =
-      riemann_pressure(interface_pressure(a.pressure, b.pressure, k.own_impedance, impedance_b),
-                       k.own_impedance, impedance_b, limiter, approach_speed);
+      riemann_pressure(interface_pressure(a.pressure, b.pressure, k.own_impedance, impedance_b,
+                                          inverse_impedance_sum),
+                       pair_impedance, limiter, approach_speed);
   const T volume_b = mass_b * b.inverse_density;
   RiemannPairRates<T> rates;
   rates.force_factor =
@@ -104,7 +110,7 @@ riemann_fluid_pair(const RiemannPairConstants<T>& k, const RiemannPairState<T>& 
       contact_velocity_jump_times_r(
           v_dot_x, r,
           well_balanced_pressure_jump(a.pressure, b.pressure, a.density, b.density, gravity_dot_x),
-          k.own_impedance, impedance_b);
+          impedance_b, inverse_impedance_sum);
   rates.volume_gradient_factor = volume_b * grad_factor;
   return rates;
 }

@@ -136,9 +136,20 @@ std::array<RiemannPairConstants<double>, phase_count> Solver<Dim>::riemann_pair_
     // c~ = (Z_a + Z_b) / (rho0_a + rho0_b): c of the phase for a like pair
     const double unlike_sound_speed =
         (own_impedance + other_impedance) / (own.rest_density + other.rest_density);
-    pair_constants[static_cast<std::size_t>(p)] = {
-        own.particle_mass,     other.particle_mass,      own_impedance,           other_impedance,
-        3.0 / own.sound_speed, 3.0 / unlike_sound_speed, settings_.boundary.r_min};
+    const auto pair_impedance = [](double z_a, double z_b) {
+      return 2.0 * z_a * z_b / (z_a + z_b);
+    };
+    pair_constants[static_cast<std::size_t>(p)] = {own.particle_mass,
+                                                   other.particle_mass,
+                                                   own_impedance,
+                                                   other_impedance,
+                                                   1.0 / (2.0 * own_impedance),
+                                                   1.0 / (own_impedance + other_impedance),
+                                                   pair_impedance(own_impedance, own_impedance),
+                                                   pair_impedance(own_impedance, other_impedance),
+                                                   3.0 / own.sound_speed,
+                                                   3.0 / unlike_sound_speed,
+                                                   settings_.boundary.r_min};
   }
   return pair_constants;
 }
