@@ -101,24 +101,31 @@ PairBuild pair_build_in_use() {
   return in_use;
 }
 
+// `call` in the namespace of `build` (a build this binary has: pair_builds_available()).
+#if defined(SLAMSPH_PAIR_BUILDS_X86)
+#define SLAMSPH_PAIR_DISPATCH(build, call)                                                         \
+  switch (build) {                                                                                 \
+  case PairBuild::avx512:                                                                          \
+    return avx512::call;                                                                           \
+  case PairBuild::avx2:                                                                            \
+    return avx2::call;                                                                             \
+  case PairBuild::baseline:                                                                        \
+    break;                                                                                         \
+  }                                                                                                \
+  return baseline::call
+#else
+#define SLAMSPH_PAIR_DISPATCH(build, call)                                                         \
+  if (build != PairBuild::baseline)                                                                \
+    throw std::logic_error("the pair engine: a build this binary does not have");                  \
+  return baseline::call
+#endif
+
 FluidPairSums<2> sum_fluid_pairs(PairBuild build, const FluidPairFields<2>& fields,
                                  const FluidPairConstants& constants, const WendlandC2<2>& kernel,
                                  const FluidPairParticle<2>& particle, const CandidateRange* ranges,
                                  int range_count, CandidatePhases candidate_phases) {
-  switch (build) {
-#if defined(SLAMSPH_PAIR_BUILDS_X86)
-  case PairBuild::avx512:
-    return avx512::gather(fields, constants, kernel, particle, ranges, range_count,
-                          candidate_phases);
-  case PairBuild::avx2:
-    return avx2::gather(fields, constants, kernel, particle, ranges, range_count, candidate_phases);
-#endif
-  case PairBuild::baseline:
-    return baseline::gather(fields, constants, kernel, particle, ranges, range_count,
-                            candidate_phases);
-  default:
-    throw std::logic_error("sum_fluid_pairs: a build this binary does not have");
-  }
+  SLAMSPH_PAIR_DISPATCH(
+      build, gather(fields, constants, kernel, particle, ranges, range_count, candidate_phases));
 }
 
 FluidPairSums<2> sum_fluid_pairs(const FluidPairFields<2>& fields,
@@ -134,20 +141,8 @@ FluidPairSums<2> sum_riemann_pairs(PairBuild build, const FluidPairFields<2>& fi
                                    const Vec<2>& gravity, const WendlandC2<2>& kernel,
                                    const FluidPairParticle<2>& particle,
                                    const CandidateRange* ranges, int range_count) {
-  switch (build) {
-#if defined(SLAMSPH_PAIR_BUILDS_X86)
-  case PairBuild::avx512:
-    return avx512::riemann_gather(fields, constants, gravity, kernel, particle, ranges,
-                                  range_count);
-  case PairBuild::avx2:
-    return avx2::riemann_gather(fields, constants, gravity, kernel, particle, ranges, range_count);
-#endif
-  case PairBuild::baseline:
-    return baseline::riemann_gather(fields, constants, gravity, kernel, particle, ranges,
-                                    range_count);
-  default:
-    throw std::logic_error("sum_riemann_pairs: a build this binary does not have");
-  }
+  SLAMSPH_PAIR_DISPATCH(
+      build, riemann_gather(fields, constants, gravity, kernel, particle, ranges, range_count));
 }
 
 FluidPairSums<2> sum_riemann_pairs(const FluidPairFields<2>& fields,
@@ -158,5 +153,7 @@ FluidPairSums<2> sum_riemann_pairs(const FluidPairFields<2>& fields,
   return sum_riemann_pairs(pair_build_in_use(), fields, constants, gravity, kernel, particle,
                            ranges, range_count);
 }
+
+#undef SLAMSPH_PAIR_DISPATCH
 
 } // namespace slamsph
