@@ -79,7 +79,7 @@ struct Case {
   double wall_core_coefficient = 0.02;   // D = coefficient c_a^2 of the hard core
   double background_pressure = 0.0; // P_bg added to both phases' pressure, carried by walls [Pa]
   double atmospheric_pressure = 101325.0; // p_atm of isentropic air [Pa]
-  double air_shifting = 0.05;             // C of the air's shift -C h^2 sum V grad W (riemann)
+  double air_shifting = 0.0; // C of the air's shift -C h^2 sum V grad W (riemann; 0: off, R5a)
 
   // [time]
   double settle_time = 0.2;          // plate held, fluid relaxes; t runs from -settle_time to 0

@@ -166,7 +166,8 @@ const std::vector<KeySpec>& schema_table() {
        "p_atm of isentropic air (air.model = isentropic).", nullptr},
       {"physics.air_shifting", &Case::air_shifting, "-",
        "C of the air particles' shift each step, dx = -C h^2 sum_b V_b grad W_ab over all "
-       "neighbours (physics.scheme = riemann; 0: none; docs/method.md R5).",
+       "neighbours (physics.scheme = riemann; 0: none, the default: as built it raised the "
+       "still air's pressure, docs/method.md R5a; R5 suggests 0.05).",
        nullptr},
       {"time.cfl", &Case::cfl, "-",
        "dt = cfl min(h / c_phase) (method.md §1.9); riemann: cfl h / max(c + |v|).",
