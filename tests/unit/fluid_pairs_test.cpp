@@ -401,3 +401,57 @@ TEST(FluidPairs, EveryBuildGivesTheBitsOfTheBaseline) {
             << name_of(build) << ", 5 particles";
       }
 }
+
+TEST(FluidPairs, EveryBuildGivesTheRiemannBitsOfTheBaseline) {
+  // The riemann scheme's sum (physics/riemann_terms.hpp): the compiled lane loop in the baseline
+  // and AVX2 builds, the AVX-512 vector type in the AVX-512 build, over two fluids and ranges of
+  // every length, and a cloud smaller than a group; every bit of the baseline's. Also the sum is
+  // not that of the yan2017 terms (a mix-up of the two entry points would pass the comparison).
+  const std::vector<CandidateRange> ranges{{0, 9},   {9, 9},   {10, 11}, {11, 18},
+                                           {18, 26}, {26, 42}, {41, 61}};
+  const Vec<2> gravity{{0.0, -9.81}};
+  const auto riemann_bits = [&](PairBuild build, const Cloud& c,
+                                const std::vector<CandidateRange>& candidates) {
+    const FluidPairFields<2> fields = pair_fields_of(c);
+    const WendlandC2<2> kernel(h);
+    std::vector<std::uint64_t> bits;
+    for (std::size_t a = 0; a < c.position.size(); ++a) {
+      const int phase_a = static_cast<int>(c.phase_index[a]);
+      const double z_own = rest_density[phase_a] * sound_speed[phase_a];
+      const double z_other = rest_density[1 - phase_a] * sound_speed[1 - phase_a];
+      const RiemannPairConstants<double> k{particle_mass[phase_a],
+                                           particle_mass[1 - phase_a],
+                                           z_own,
+                                           z_other,
+                                           1.0 / (2.0 * z_own),
+                                           1.0 / (z_own + z_other),
+                                           z_own,
+                                           2.0 * z_own * z_other / (z_own + z_other),
+                                           3.0 / sound_speed[phase_a],
+                                           3.0 * (1000.0 + 1.29) / (z_own + z_other),
+                                           0.1 * h};
+      const FluidPairSums<2> sums =
+          sum_riemann_pairs(build, fields, k, gravity, kernel, pair_particle_of(c, a),
+                            candidates.data(), static_cast<int>(candidates.size()));
+      for (const double value : {sums.acceleration[0], sums.acceleration[1], sums.density_rate,
+                                 sums.volume_gradient[0], sums.volume_gradient[1]})
+        bits.push_back(std::bit_cast<std::uint64_t>(value));
+    }
+    return bits;
+  };
+  const Cloud c = make_cloud(61, 59);
+  const Cloud small = make_cloud(5, 61);
+  const std::vector<CandidateRange> all_small{{0, 5}};
+  for (const PairBuild build : pair_builds_available()) {
+    EXPECT_EQ(riemann_bits(build, c, ranges), riemann_bits(PairBuild::baseline, c, ranges))
+        << name_of(build);
+    EXPECT_EQ(riemann_bits(build, small, all_small),
+              riemann_bits(PairBuild::baseline, small, all_small))
+        << name_of(build) << ", 5 particles";
+  }
+  // the accelerations differ from the yan2017 sum's
+  const std::vector<std::uint64_t> riemann = riemann_bits(PairBuild::baseline, c, ranges);
+  const std::vector<std::uint64_t> yan2017 =
+      sum_bits(PairBuild::baseline, c, CandidatePhases::any, false, false, ranges);
+  EXPECT_NE(riemann[0], yan2017[0]);
+}

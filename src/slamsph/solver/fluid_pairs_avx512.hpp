@@ -62,6 +62,10 @@ inline Avx512Mask operator==(Avx512Double a, Avx512Double b) {
 inline Avx512Double maximum(Avx512Double a, Avx512Double b) {
   return Avx512Double(_mm512_mask_blend_pd((a < b).bits, a.v, b.v));
 }
+// std::min(a, b) lane by lane: b < a ? b : a
+inline Avx512Double minimum(Avx512Double a, Avx512Double b) {
+  return Avx512Double(_mm512_mask_blend_pd((b < a).bits, a.v, b.v));
+}
 inline Avx512Double absolute(Avx512Double a) {
   return Avx512Double(_mm512_abs_pd(a.v));
 }
@@ -112,62 +116,44 @@ struct GroupOffsets {
   return o;
 }
 
-// The gather of fluid_pair_sum_of (fluid_pairs_body.hpp) over 8-lane vectors: the same skip
-// test, the same partial-group weights, the same pair terms. OwnPhaseOnly as there.
-template <bool ApproachingOnly, bool NuPerParticle, bool OwnPhaseOnly>
-FluidPairSums<2> gather_avx512(const FluidPairFields<2>& fields,
-                               const FluidPairConstants& constants, const WendlandC2<2>& kernel,
-                               const FluidPairParticle<2>& particle, const CandidateRange* ranges,
-                               int range_count) {
+// The geometry of a group's pairs as pair_geometry (fluid_pairs_body.hpp) forms it: r, the
+// kernel's grad_factor (times the lanes' weights of a range's last group, `weight`, or not for a
+// full group: null) and v_ab . x_ab summed from +0.
+struct GroupGeometry {
+  Avx512Double r, grad_factor, v_dot_x;
+};
+[[gnu::always_inline]] inline GroupGeometry
+group_geometry(const WendlandC2<2>& kernel, const GroupOffsets& o, const Avx512Double* weight,
+               const double* velocity, std::size_t group, Avx512Double vx_a, Avx512Double vy_a) {
+  using V = Avx512Double;
+  GroupGeometry g;
+  g.r = square_root(o.r_squared);
+  g.grad_factor = kernel.gradient_factor_unchecked(g.r);
+  if (weight != nullptr) g.grad_factor = *weight * g.grad_factor;
+  V vx_b, vy_b;
+  split_pairs(velocity + 2 * group, vx_b, vy_b);
+  g.v_dot_x = (V(0.0) + (vx_a - vx_b) * o.x) + (vy_a - vy_b) * o.y;
+  return g;
+}
+
+// add_group(group, offsets, weight) for every group of 8 candidates of `ranges` that holds one
+// within the skip radius of (x_a, y_a), as for_each_candidate_lane (fluid_pairs_body.hpp) visits
+// them: the same skip test, the same partial groups and lane weights (`weight` null for a full
+// group). n: the fluid particles, at least 8.
+template <class AddGroup>
+[[gnu::always_inline]] inline void
+for_each_candidate_group(const double* position, std::size_t n, Avx512Double x_a, Avx512Double y_a,
+                         Avx512Double skip_radius_squared, const CandidateRange* ranges,
+                         int range_count, AddGroup&& add_group) {
   using V = Avx512Double;
   constexpr int lanes = pair_lanes;
-  const double* position = fields.position[0].c.data(); // x, y of each particle in turn
-  const double* velocity = fields.velocity[0].c.data(); // vx, vy of each particle in turn
-  const V x_a(particle.position[0]), y_a(particle.position[1]);
-  const V vx_a(particle.velocity[0]), vy_a(particle.velocity[1]);
-  const V phase_a(particle.phase_index);
-  const V own_nu(constants.own_nu), other_nu(constants.other_nu);
-  const Yan2017PairConstants<V> terms = pair_term_constants<V>(constants);
-  const FluidPairState<V> state_a = pair_state_of_a<V>(particle, constants);
-  const V skip_radius_squared(skip_radius_squared_of(kernel));
-  constexpr Avx512Mask all_lanes{0xff};
-  V acceleration_x(0.0), acceleration_y(0.0), density_rate(0.0);
-
-  // `weight` is the lanes' 1 or 0 (a range's last group), or null for a full group
-  const auto add_group = [&](std::size_t group, const GroupOffsets& o, const V* weight)
-      __attribute__((always_inline)) {
-    const V r = square_root(o.r_squared);
-    V grad_factor = kernel.gradient_factor_unchecked(r);
-    if (weight != nullptr) grad_factor = *weight * grad_factor;
-    V vx_b, vy_b;
-    split_pairs(velocity + 2 * group, vx_b, vy_b);
-    // v_ab . x_ab, summed from +0 as the compiled loop does
-    const V v_dot_x = (V(0.0) + (vx_a - vx_b) * o.x) + (vy_a - vy_b) * o.y;
-    const Avx512Mask like_phase =
-        OwnPhaseOnly ? all_lanes : V::load(fields.phase_index + group) == phase_a;
-    V nu_b = own_nu;
-    if constexpr (NuPerParticle)
-      nu_b = V::load(fields.nu + group);
-    else if constexpr (!OwnPhaseOnly)
-      nu_b = select(like_phase, own_nu, other_nu);
-    const FluidPairState<V> state_b{V::load(fields.density + group),
-                                    V::load(fields.inverse_density + group),
-                                    V::load(fields.pressure + group), nu_b};
-    const FluidPairRates<V> rates = yan2017_fluid_pair<ApproachingOnly, OwnPhaseOnly>(
-        terms, state_a, state_b, like_phase, r, grad_factor, v_dot_x);
-    density_rate += rates.density_rate;
-    acceleration_x -= rates.force_factor * o.x;
-    acceleration_y -= rates.force_factor * o.y;
-  };
-
-  const std::size_t n = fields.count; // at least `lanes` (the caller's test)
   for (int range = 0; range < range_count; ++range) {
     const std::size_t end = ranges[range].end;
     std::size_t first = ranges[range].begin;
     for (; first + lanes <= end; first += lanes) {
       const GroupOffsets o = offsets_of_group(position, first, x_a, y_a, skip_radius_squared);
       if (o.near == 0) continue; // a group with no candidate within reach adds nothing
-      add_group(first, o, nullptr);
+      add_group(first, o, static_cast<const V*>(nullptr));
     }
     if (first == end) continue;
     // the range's last, partial group, as in the compiled loop
@@ -182,11 +168,109 @@ FluidPairSums<2> gather_avx512(const FluidPairFields<2>& fields,
                      V::load(LaneWeightTables::to.data() + (lanes - lane_end));
     add_group(group, o, &weight);
   }
+}
+
+// The gather of fluid_pair_sum_of (fluid_pairs_body.hpp) over 8-lane vectors: the same pair
+// terms. OwnPhaseOnly as there.
+template <bool ApproachingOnly, bool NuPerParticle, bool OwnPhaseOnly>
+FluidPairSums<2> gather_avx512(const FluidPairFields<2>& fields,
+                               const FluidPairConstants& constants, const WendlandC2<2>& kernel,
+                               const FluidPairParticle<2>& particle, const CandidateRange* ranges,
+                               int range_count) {
+  using V = Avx512Double;
+  const double* velocity = fields.velocity[0].c.data(); // vx, vy of each particle in turn
+  const V vx_a(particle.velocity[0]), vy_a(particle.velocity[1]);
+  const V phase_a(particle.phase_index);
+  const V own_nu(constants.own_nu), other_nu(constants.other_nu);
+  const Yan2017PairConstants<V> terms = pair_term_constants<V>(constants);
+  const FluidPairState<V> state_a = pair_state_of_a<V>(particle, constants);
+  constexpr Avx512Mask all_lanes{0xff};
+  V acceleration_x(0.0), acceleration_y(0.0), density_rate(0.0);
+
+  const auto add_group = [&](std::size_t group, const GroupOffsets& o, const V* weight)
+      __attribute__((always_inline)) {
+    const GroupGeometry g = group_geometry(kernel, o, weight, velocity, group, vx_a, vy_a);
+    const Avx512Mask like_phase =
+        OwnPhaseOnly ? all_lanes : V::load(fields.phase_index + group) == phase_a;
+    V nu_b = own_nu;
+    if constexpr (NuPerParticle)
+      nu_b = V::load(fields.nu + group);
+    else if constexpr (!OwnPhaseOnly)
+      nu_b = select(like_phase, own_nu, other_nu);
+    const FluidPairState<V> state_b{V::load(fields.density + group),
+                                    V::load(fields.inverse_density + group),
+                                    V::load(fields.pressure + group), nu_b};
+    const FluidPairRates<V> rates = yan2017_fluid_pair<ApproachingOnly, OwnPhaseOnly>(
+        terms, state_a, state_b, like_phase, g.r, g.grad_factor, g.v_dot_x);
+    density_rate += rates.density_rate;
+    acceleration_x -= rates.force_factor * o.x;
+    acceleration_y -= rates.force_factor * o.y;
+  };
+  for_each_candidate_group(fields.position[0].c.data(), fields.count, V(particle.position[0]),
+                           V(particle.position[1]), V(skip_radius_squared_of(kernel)), ranges,
+                           range_count, add_group);
 
   FluidPairSums<2> sums;
   sums.acceleration[0] = sum_of_lanes(acceleration_x);
   sums.acceleration[1] = sum_of_lanes(acceleration_y);
   sums.density_rate = sum_of_lanes(density_rate);
+  return sums;
+}
+
+// The riemann scheme's gather (riemann_pair_sum_of, fluid_pairs_body.hpp) over 8-lane vectors.
+inline FluidPairSums<2> riemann_gather_avx512(const FluidPairFields<2>& fields,
+                                              const RiemannPairConstants<double>& constants,
+                                              const Vec<2>& gravity, const WendlandC2<2>& kernel,
+                                              const FluidPairParticle<2>& particle,
+                                              const CandidateRange* ranges, int range_count) {
+  using V = Avx512Double;
+  const double* velocity = fields.velocity[0].c.data();
+  const V vx_a(particle.velocity[0]), vy_a(particle.velocity[1]);
+  const V phase_a(particle.phase_index);
+  const V gravity_x(gravity[0]), gravity_y(gravity[1]);
+  const RiemannPairConstants<V> k{V(constants.own_mass),
+                                  V(constants.other_mass),
+                                  V(constants.own_impedance),
+                                  V(constants.other_impedance),
+                                  V(constants.like_inverse_impedance_sum),
+                                  V(constants.unlike_inverse_impedance_sum),
+                                  V(constants.like_pair_impedance),
+                                  V(constants.unlike_pair_impedance),
+                                  V(constants.like_limiter_scale),
+                                  V(constants.unlike_limiter_scale),
+                                  V(constants.r_min)};
+  const RiemannPairState<V> state_a{V(particle.density), V(particle.inverse_density),
+                                    V(particle.pressure)};
+  V acceleration_x(0.0), acceleration_y(0.0), density_rate(0.0);
+  V volume_gradient_x(0.0), volume_gradient_y(0.0);
+
+  const auto add_group = [&](std::size_t group, const GroupOffsets& o, const V* weight)
+      __attribute__((always_inline)) {
+    const GroupGeometry g = group_geometry(kernel, o, weight, velocity, group, vx_a, vy_a);
+    const Avx512Mask like_phase = V::load(fields.phase_index + group) == phase_a;
+    const RiemannPairState<V> state_b{V::load(fields.density + group),
+                                      V::load(fields.inverse_density + group),
+                                      V::load(fields.pressure + group)};
+    // g . x_ab, summed from +0 as the compiled loop does
+    const V gravity_dot_x = (V(0.0) + gravity_x * o.x) + gravity_y * o.y;
+    const RiemannPairRates<V> rates = riemann_fluid_pair(k, state_a, state_b, like_phase, g.r,
+                                                         g.grad_factor, g.v_dot_x, gravity_dot_x);
+    density_rate += rates.density_rate;
+    acceleration_x -= rates.force_factor * o.x;
+    acceleration_y -= rates.force_factor * o.y;
+    volume_gradient_x += rates.volume_gradient_factor * o.x;
+    volume_gradient_y += rates.volume_gradient_factor * o.y;
+  };
+  for_each_candidate_group(fields.position[0].c.data(), fields.count, V(particle.position[0]),
+                           V(particle.position[1]), V(skip_radius_squared_of(kernel)), ranges,
+                           range_count, add_group);
+
+  FluidPairSums<2> sums;
+  sums.acceleration[0] = sum_of_lanes(acceleration_x);
+  sums.acceleration[1] = sum_of_lanes(acceleration_y);
+  sums.density_rate = sum_of_lanes(density_rate);
+  sums.volume_gradient[0] = sum_of_lanes(volume_gradient_x);
+  sums.volume_gradient[1] = sum_of_lanes(volume_gradient_y);
   return sums;
 }
 

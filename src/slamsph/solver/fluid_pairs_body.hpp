@@ -233,6 +233,12 @@ riemann_pair_sum_of(const FluidPairFields<Dim>& fields, const RiemannPairConstan
                     const Vec<Dim>& gravity, const WendlandC2<Dim>& kernel,
                     const FluidPairParticle<Dim>& particle, const CandidateRange* ranges,
                     int range_count) {
+#if defined(SLAMSPH_PAIR_AVX512)
+  if constexpr (Dim == 2) {
+    if (fields.count >= static_cast<std::size_t>(pair_lanes))
+      return riemann_gather_avx512(fields, terms, gravity, kernel, particle, ranges, range_count);
+  }
+#endif
   const Vec<Dim>* position = fields.position;
   const Vec<Dim>* velocity = fields.velocity;
   const double* density = fields.density;
