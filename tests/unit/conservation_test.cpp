@@ -1,5 +1,6 @@
-// Conservation: a free patch of water and air keeps sum m v to round-off (pair terms
-// antisymmetric), and every fluid-solid pair force has its exact reaction on the solid particle.
+// Conservation: a free patch of water and air keeps sum m v to round-off in either scheme (pair
+// terms antisymmetric), and every fluid-solid pair force has its exact reaction on the solid
+// particle.
 #include "slamsph/solver/solver.hpp"
 #include "test_support.hpp"
 
@@ -74,15 +75,17 @@ double momentum_scale(const Scene<2>& scene) {
 
 } // namespace
 
-// (viscosity on approaching pairs only)
-class FreePatch : public ::testing::TestWithParam<bool> {};
+// (the scheme, viscosity on approaching pairs only)
+class FreePatch : public ::testing::TestWithParam<std::pair<Scheme, bool>> {};
 
 TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
   SolverSettings<2> settings;
   settings.smoothing_length = 0.015;
   settings.boundary = {0.02, 0.015, 1.5e-5};
   settings.gravity = {0.0, 0.0};
-  settings.viscosity_approaching_only = GetParam();
+  settings.scheme = GetParam().first;
+  settings.viscosity_approaching_only = GetParam().second;
+  if (settings.scheme == Scheme::riemann) settings.cfl = 0.3; // the scheme's (docs/method.md R6a)
   settings.acceleration_factor = 0.0;
   Solver<2> solver(free_patch(), settings);
   const Vec2 before = momentum(solver.scene());
@@ -98,7 +101,10 @@ TEST_P(FreePatch, MomentumIsConservedToRoundOff) {
   EXPECT_GT(kinetic_change, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(ViscosityModes, FreePatch, ::testing::Values(false, true));
+INSTANTIATE_TEST_SUITE_P(SchemesAndViscosityModes, FreePatch,
+                         ::testing::Values(std::pair{Scheme::yan2017, false},
+                                           std::pair{Scheme::yan2017, true},
+                                           std::pair{Scheme::riemann, false}));
 
 // (air_wall_viscosity, water_wall_viscosity)
 class FluidSolid : public ::testing::TestWithParam<std::pair<bool, bool>> {};
