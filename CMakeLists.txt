@@ -52,6 +52,10 @@ add_library(slamsph_core STATIC
   src/slamsph/pipeline/run.cpp
   src/slamsph/pipeline/timeseries.cpp
 )
+# The AVX-512 build of the pair engine passes its vector type through generic functions of the
+# headers (the kernel's, the pair terms), all inlined into their AVX-512 callers: GCC's note that
+# such a vector argument's ABI differs without AVX-512 concerns no call.
+set_source_files_properties(src/slamsph/solver/fluid_pairs.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_include_directories(slamsph_core PUBLIC src)
 target_link_libraries(slamsph_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json fmt::fmt)

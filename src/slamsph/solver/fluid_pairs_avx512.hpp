@@ -11,9 +11,7 @@
 // generic functions they pass through (the pair terms, the kernel) are always_inline: GCC inlines
 // those into the AVX-512 caller first, and then these into it. (A generic function compiled as a
 // baseline call would pass the vectors in memory where these expect registers; GCC notes that the
-// ABI differs, which concerns no call here: -Wpsabi is off for this file.)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
+// ABI differs, which concerns no call here: -Wno-psabi for fluid_pairs.cpp, CMakeLists.txt.)
 
 // 8 lanes of double: + - * / and unary minus, and the operations of core/lane_math.hpp.
 struct Avx512Double {
@@ -273,5 +271,3 @@ inline FluidPairSums<2> riemann_gather_avx512(const FluidPairFields<2>& fields,
   sums.volume_gradient[1] = sum_of_lanes(volume_gradient_y);
   return sums;
 }
-
-#pragma GCC diagnostic pop
