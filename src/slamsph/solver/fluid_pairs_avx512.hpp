@@ -135,16 +135,20 @@ group_geometry(const WendlandC2<2>& kernel, const GroupOffsets& o, const Avx512D
 }
 
 // add_group(group, offsets, weight) for every group of 8 candidates of `ranges` that holds one
-// within the skip radius of (x_a, y_a), as for_each_candidate_lane (fluid_pairs_body.hpp) visits
+// within the skip radius of particle a, as for_each_candidate_lane (fluid_pairs_body.hpp) visits
 // them: the same skip test, the same partial groups and lane weights (`weight` null for a full
-// group). n: the fluid particles, at least 8.
+// group). fields.count, the fluid particles, is at least 8.
 template <class AddGroup>
 [[gnu::always_inline]] inline void
-for_each_candidate_group(const double* position, std::size_t n, Avx512Double x_a, Avx512Double y_a,
-                         Avx512Double skip_radius_squared, const CandidateRange* ranges,
-                         int range_count, AddGroup&& add_group) {
+for_each_candidate_group(const FluidPairFields<2>& fields, const FluidPairParticle<2>& particle,
+                         const WendlandC2<2>& kernel, const CandidateRange* ranges, int range_count,
+                         AddGroup&& add_group) {
   using V = Avx512Double;
   constexpr int lanes = pair_lanes;
+  const double* position = fields.position[0].c.data(); // x, y of each particle in turn
+  const std::size_t n = fields.count;
+  const V x_a(particle.position[0]), y_a(particle.position[1]);
+  const V skip_radius_squared(skip_radius_squared_of(kernel));
   for (int range = 0; range < range_count; ++range) {
     const std::size_t end = ranges[range].end;
     std::size_t first = ranges[range].begin;
@@ -204,9 +208,7 @@ FluidPairSums<2> gather_avx512(const FluidPairFields<2>& fields,
     acceleration_x -= rates.force_factor * o.x;
     acceleration_y -= rates.force_factor * o.y;
   };
-  for_each_candidate_group(fields.position[0].c.data(), fields.count, V(particle.position[0]),
-                           V(particle.position[1]), V(skip_radius_squared_of(kernel)), ranges,
-                           range_count, add_group);
+  for_each_candidate_group(fields, particle, kernel, ranges, range_count, add_group);
 
   FluidPairSums<2> sums;
   sums.acceleration[0] = sum_of_lanes(acceleration_x);
@@ -259,9 +261,7 @@ inline FluidPairSums<2> riemann_gather_avx512(const FluidPairFields<2>& fields,
     volume_gradient_x += rates.volume_gradient_factor * o.x;
     volume_gradient_y += rates.volume_gradient_factor * o.y;
   };
-  for_each_candidate_group(fields.position[0].c.data(), fields.count, V(particle.position[0]),
-                           V(particle.position[1]), V(skip_radius_squared_of(kernel)), ranges,
-                           range_count, add_group);
+  for_each_candidate_group(fields, particle, kernel, ranges, range_count, add_group);
 
   FluidPairSums<2> sums;
   sums.acceleration[0] = sum_of_lanes(acceleration_x);

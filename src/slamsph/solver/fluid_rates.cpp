@@ -214,10 +214,12 @@ void Solver<Dim>::compute_fluid_rates(double dt, const Wall& wall, const PairSum
               if (begin < end)
                 solid_ranges[static_cast<std::size_t>(solid_range_count++)] = {begin, end};
             });
-        // one fluid in the whole stencil (then the cell's own): the pair sum leaves out the
-        // unlike-phase terms
-        const CandidatePhases candidate_phases = phases_of_candidates(
-            f.phase, f.phase[fluid_grid_.cell_begin(cell)], ranges.data(), range_count);
+        // one fluid in the whole stencil (then the cell's own): the yan2017 sum leaves out the
+        // unlike-phase terms (the riemann sum takes no such hint)
+        const CandidatePhases candidate_phases =
+            riemann ? CandidatePhases::any
+                    : phases_of_candidates(f.phase, f.phase[fluid_grid_.cell_begin(cell)],
+                                           ranges.data(), range_count);
         for (std::size_t a = fluid_grid_.cell_begin(cell); a < cell_end; ++a) {
           const int phase_a = static_cast<int>(f.phase[a]);
           const FluidPairSums<Dim> pair_sums =
